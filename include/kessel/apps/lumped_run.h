@@ -1,0 +1,54 @@
+#ifndef KESSEL_APPS_LUMPED_RUN_H
+#define KESSEL_APPS_LUMPED_RUN_H
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace kessel::apps
+{
+  /**
+   * A 0D run from a Kessel parameter file: an svZeroDSolver input, where the
+   * results go, and an optional comparison with a reference (a peer's
+   * results), so that a verification case is a single parameter file.
+   */
+  class LumpedRun
+  {
+  public:
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// @p base_directory resolves relative file names (the prm's directory).
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &base_directory);
+
+    /// Runs and reports to @p log; returns the process exit code.
+    int
+    run(std::ostream &log) const;
+
+    std::string  input_file;
+    std::string  output_directory;
+    unsigned int number_of_cycles = 0;
+    bool         consistent_start = false;
+
+    std::string              reference_file;
+    std::vector<std::string> reference_columns;
+    std::vector<std::string> skipped_names;
+    double                   reference_tolerance = 1e-6;
+  };
+
+  /**
+   * `kessel run IN.json [OUT.csv]`: an svZeroDSolver input written as
+   * svZeroDSolver does (to standard output without OUT.csv). Returns the exit
+   * code.
+   */
+  int
+  run_svzerod(const std::string &input,
+              const std::string &output,
+              std::ostream      &log);
+} // namespace kessel::apps
+
+#endif

@@ -1,0 +1,20 @@
+#ifndef KESSEL_APPS_RUN_H
+#define KESSEL_APPS_RUN_H
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <ostream>
+#include <string>
+
+namespace kessel::apps
+{
+  /// Declares every entry a Kessel parameter file may hold.
+  void
+  declare_parameters(dealii::ParameterHandler &prm);
+
+  /// `kessel run FILE.prm`: reads the file and runs the chosen model.
+  int
+  run_parameter_file(const std::string &filename, std::ostream &log);
+} // namespace kessel::apps
+
+#endif

@@ -1,0 +1,93 @@
+#ifndef KESSEL_LUMPED_GENERALIZED_ALPHA_H
+#define KESSEL_LUMPED_GENERALIZED_ALPHA_H
+
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <kessel/base/sparse_direct.h>
+#include <kessel/lumped/network.h>
+
+namespace kessel::lumped
+{
+  /// The solution y and its time derivative ydot at one time.
+  struct State
+  {
+    dealii::Vector<double> y;
+    dealii::Vector<double> ydot;
+  };
+
+  /**
+   * Generalised-alpha for first-order systems (Jansen, Whiting & Hulbert
+   * 2000) applied to the network DAE E(y) ydot + F y + c(y, t) = 0:
+   * alpha_m = (3 - rho)/(2 (1 + rho)), alpha_f = 1/(1 + rho),
+   * gamma = 1/2 + alpha_m - alpha_f. All equations, algebraic ones included,
+   * hold at the intermediate levels y_{n+alpha_f}, ydot_{n+alpha_m} and time
+   * t_n + alpha_f dt (svZeroDSolver's choice). Newton's method with the
+   * analytic Jacobian alpha_m dR/dydot + alpha_f gamma dt dR/dy and a sparse
+   * direct solve (KLU) finds ydot_{n+1}; it stops when the largest
+   * residual entry is below the absolute tolerance. The factorised Jacobian
+   * is reused until an iteration contracts the residual by less than 10x
+   * (simplified Newton, as in DAE codes such as DASSL): factorising is what
+   * costs, and a network's Jacobian changes slowly.
+   */
+  class GeneralizedAlpha
+  {
+  public:
+    GeneralizedAlpha(const Network     &network,
+                     const double       time_step,
+                     const double       rho_infinity,
+                     const double       absolute_tolerance,
+                     const unsigned int max_iterations);
+
+    /**
+     * Backward Euler in the same form (alpha_m = alpha_f = gamma = 1): L-stable
+     * and free of the spurious mode that carries an inconsistent ydot_n into
+     * later steps; used for the consistent start.
+     */
+    static GeneralizedAlpha
+    backward_euler(const Network     &network,
+                   const double       time_step,
+                   const double       absolute_tolerance,
+                   const unsigned int max_iterations);
+
+    /**
+     * Advances @p state from @p time to time + dt. Returns the number of
+     * Newton iterations. Throws an exception naming the time and the
+     * largest residual if Newton does not converge.
+     */
+    unsigned int
+    step(State &state, const double time);
+
+    double
+    time_step() const;
+
+    /// How often the Newton matrix was factorised so far.
+    unsigned int
+    n_factorizations() const;
+
+  private:
+    GeneralizedAlpha(const Network     &network,
+                     const double       time_step,
+                     const double       alpha_m,
+                     const double       alpha_f,
+                     const double       gamma,
+                     const double       absolute_tolerance,
+                     const unsigned int max_iterations);
+
+    const Network     &network;
+    const double       dt;
+    const double       alpha_m;
+    const double       alpha_f;
+    const double       gamma;
+    const double       absolute_tolerance;
+    const unsigned int max_iterations;
+
+    dealii::SparseMatrix<double> jacobian;
+    bool                         factorized          = false;
+    unsigned int                 factorization_count = 0;
+    base::SparseDirectKLU        direct_solver;
+    dealii::Vector<double>       y_af, ydot_am, residual;
+  };
+} // namespace kessel::lumped
+
+#endif

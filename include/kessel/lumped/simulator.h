@@ -1,0 +1,59 @@
+#ifndef KESSEL_LUMPED_SIMULATOR_H
+#define KESSEL_LUMPED_SIMULATOR_H
+
+#include <deal.II/lac/vector.h>
+
+#include <kessel/lumped/generalized_alpha.h>
+#include <kessel/lumped/model.h>
+
+#include <functional>
+#include <vector>
+
+namespace kessel::lumped
+{
+  /// The stored states of a run and what it cost.
+  struct Results
+  {
+    /// Output times in s (restarting at 0 for last-cycle output).
+    std::vector<double>                 times;
+    std::vector<dealii::Vector<double>> y, ydot;
+
+    unsigned int n_cycles                = 0;
+    unsigned int n_time_steps            = 0;
+    unsigned int total_newton_iterations = 0;
+    unsigned int max_newton_iterations   = 0;
+    double       time_step               = 0.;
+  };
+
+  /// How the transient run starts.
+  enum class StartDerivative
+  {
+    /// As svZeroDSolver: ydot from the steady start, or zero.
+    svzerod,
+    /**
+     * A consistent start: the algebraic unknowns and ydot are made to
+     * satisfy the DAE at t = 0 by two backward-Euler micro-steps of
+     * 1e-8 T, which removes the start-up error of an inconsistent ydot = 0
+     * (a few percent in the first step of an RCR from rest).
+     */
+    consistent
+  };
+
+  /**
+   * Runs a Model the way svZeroDSolver does: optional steady start (31
+   * steps of T/10 with RCR capacitors off and tables at their sample
+   * means), then number_of_cardiac_cycles cycles of N - 1 steps
+   * dt = T / (N - 1), storing all cycles or the last one.
+   *
+   * @p cycle_callback, if given, is called after every completed cycle with
+   * the cycle index (0-based) and the current state; returning false stops
+   * the run after that cycle (used for run-until-periodic).
+   */
+  Results
+  simulate(Model                &model,
+           const StartDerivative start = StartDerivative::svzerod,
+           const std::function<bool(unsigned int, const State &)>
+             &cycle_callback = {});
+} // namespace kessel::lumped
+
+#endif

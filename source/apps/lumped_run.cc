@@ -1,0 +1,217 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/utilities.h>
+
+#include <kessel/apps/lumped_run.h>
+#include <kessel/base/atomic_file.h>
+#include <kessel/base/table.h>
+#include <kessel/lumped/output.h>
+#include <kessel/lumped/simulator.h>
+#include <kessel/lumped/svzerod_reader.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace kessel::apps
+{
+  namespace
+  {
+    void
+    print_summary(const lumped::Model   &model,
+                  const lumped::Results &results,
+                  std::ostream          &log)
+    {
+      std::ostringstream s;
+      s << "0D model: " << model.network.blocks().size() << " blocks ("
+        << model.vessels.size() << " vessels, " << model.boundaries.size()
+        << " boundary conditions), " << model.network.n_unknowns()
+        << " unknowns\n";
+      s << "  cardiac period " << model.period << " s, " << results.n_cycles
+        << " cycles of "
+        << model.parameters.number_of_time_pts_per_cardiac_cycle - 1
+        << " steps (dt = " << results.time_step << " s)"
+        << (model.parameters.steady_initial ? ", steady start" : "") << '\n';
+      s << "  Newton iterations per step: at most "
+        << results.max_newton_iterations << ", " << std::fixed
+        << std::setprecision(2)
+        << static_cast<double>(results.total_newton_iterations) /
+             std::max(1u, results.n_time_steps)
+        << " on average\n";
+      log << s.str();
+    }
+
+    std::unique_ptr<lumped::Model>
+    read_model(const std::string &input)
+    {
+      auto model = lumped::read_svzerod_json(input);
+      for (const auto &w : model->warnings)
+        std::cerr << "Warning: " << w << '\n';
+      return model;
+    }
+  } // namespace
+
+
+
+  void
+  LumpedRun::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Lumped");
+    prm.declare_entry("Input file",
+                      "",
+                      dealii::Patterns::FileName(),
+                      "svZeroDSolver input (JSON) of the 0D network, relative "
+                      "to this parameter file. All values in CGS units "
+                      "(dyn s/cm^5, cm^5/dyn, cm^3/s, dyn/cm^2, s).");
+    prm.declare_entry("Number of cardiac cycles",
+                      "0",
+                      dealii::Patterns::Integer(0),
+                      "Cycles to run; 0 keeps number_of_cardiac_cycles of the "
+                      "input file.");
+    prm.declare_entry("Consistent start",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Start from a state and derivative that satisfy the DAE "
+                      "at t = 0 s instead of svZeroDSolver's (zero or "
+                      "steady-start) derivative; removes the start-up error "
+                      "of an inconsistent start.");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Verification");
+    prm.declare_entry("Reference file",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "Peer results to compare with (svZeroDSolver CSV or its "
+                      "pandas JSON), relative to this parameter file; empty: "
+                      "no comparison. Rows are matched by name and time.");
+    prm.declare_entry("Columns",
+                      "flow_in, flow_out, pressure_in, pressure_out",
+                      dealii::Patterns::List(dealii::Patterns::Anything()),
+                      "Columns to compare (flows in cm^3/s, pressures in "
+                      "dyn/cm^2).");
+    prm.declare_entry("Skip names",
+                      "",
+                      dealii::Patterns::List(dealii::Patterns::Anything()),
+                      "Reference rows (by name) that are not compared, e.g. "
+                      "quantities Kessel does not compute.");
+    prm.declare_entry("Relative tolerance",
+                      "1e-6",
+                      dealii::Patterns::Double(0.),
+                      "Largest accepted max_i |result - reference| / "
+                      "max_i |reference| per column (dimensionless).");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  LumpedRun::parse_parameters(dealii::ParameterHandler &prm,
+                              const std::string        &base_directory)
+  {
+    output_directory = base::resolve_path(prm.get("Output directory"),
+                                          std::filesystem::current_path());
+    prm.enter_subsection("Lumped");
+    input_file = base::resolve_path(prm.get("Input file"), base_directory);
+    AssertThrow(!input_file.empty(),
+                dealii::ExcMessage("subsection Lumped: set 'Input file' to "
+                                   "an svZeroDSolver JSON file."));
+    number_of_cycles = prm.get_integer("Number of cardiac cycles");
+    consistent_start = prm.get_bool("Consistent start");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Verification");
+    reference_file =
+      base::resolve_path(prm.get("Reference file"), base_directory);
+    reference_columns =
+      dealii::Utilities::split_string_list(prm.get("Columns"));
+    reference_tolerance = prm.get_double("Relative tolerance");
+    skipped_names = dealii::Utilities::split_string_list(prm.get("Skip names"));
+    prm.leave_subsection();
+  }
+
+
+
+  int
+  LumpedRun::run(std::ostream &log) const
+  {
+    auto model = read_model(input_file);
+    if (number_of_cycles > 0)
+      model->parameters.number_of_cardiac_cycles = number_of_cycles;
+    // Read the reference before running, so that a bad reference stops the
+    // run before it costs anything.
+    base::Table reference;
+    if (!reference_file.empty())
+      reference =
+        base::Table::read(reference_file).without_names(skipped_names);
+
+    const auto results =
+      lumped::simulate(*model,
+                       consistent_start ? lumped::StartDerivative::consistent :
+                                          lumped::StartDerivative::svzerod);
+    print_summary(*model, results, log);
+
+    std::filesystem::create_directories(output_directory);
+    std::ostringstream csv;
+    {
+      base::AtomicFile file(output_directory + "/zerod.csv");
+      lumped::write_svzerod_csv(*model, results, csv);
+      file.stream() << csv.str();
+      file.commit();
+    }
+    {
+      base::AtomicFile file(output_directory + "/outlets.csv");
+      lumped::write_outlet_history(*model, results, file.stream());
+      file.commit();
+    }
+    log << "  wrote zerod.csv (svZeroDSolver layout) and outlets.csv "
+           "(outlet histories)\n";
+
+    if (reference_file.empty())
+      return 0;
+    std::istringstream in(csv.str());
+    const auto         result      = base::Table::parse_csv(in, "result");
+    const auto         comparisons = base::compare_tables(result,
+                                                  reference,
+                                                  reference_columns,
+                                                  1e-6 * results.time_step);
+    bool               pass        = true;
+    log << "Comparison with "
+        << std::filesystem::path(reference_file).filename().string() << " ("
+        << reference.n_rows() << " rows):\n";
+    for (const auto &c : comparisons)
+      {
+        const bool ok = c.relative_error <= reference_tolerance;
+        pass          = pass && ok;
+        std::ostringstream e;
+        e << std::scientific << std::setprecision(1) << c.relative_error;
+        log << "  " << std::left << std::setw(14) << c.column
+            << " max relative difference " << e.str()
+            << " <= " << reference_tolerance << ": " << (ok ? "PASS" : "FAIL")
+            << '\n';
+      }
+    log << (pass ? "Verification passed\n" : "Verification FAILED\n");
+    return pass ? 0 : 1;
+  }
+
+
+
+  int
+  run_svzerod(const std::string &input,
+              const std::string &output,
+              std::ostream      &log)
+  {
+    auto       model   = read_model(input);
+    const auto results = lumped::simulate(*model);
+    if (output.empty() || output == "-")
+      {
+        lumped::write_svzerod_csv(*model, results, std::cout);
+        return 0;
+      }
+    base::AtomicFile file(output);
+    lumped::write_svzerod_csv(*model, results, file.stream());
+    file.commit();
+    print_summary(*model, results, log);
+    log << "  wrote " << output << '\n';
+    return 0;
+  }
+} // namespace kessel::apps

@@ -1,0 +1,44 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/apps/lumped_run.h>
+#include <kessel/apps/run.h>
+#include <kessel/base/atomic_file.h>
+
+#include <filesystem>
+
+namespace kessel::apps
+{
+  void
+  declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.declare_entry("Model",
+                      "lumped",
+                      dealii::Patterns::Selection("lumped"),
+                      "Which fidelity to run: lumped (0D network).");
+    prm.declare_entry("Output directory",
+                      "results",
+                      dealii::Patterns::FileName(
+                        dealii::Patterns::FileName::output),
+                      "Where results are written, relative to the working "
+                      "directory; created if missing.");
+    LumpedRun::declare_parameters(prm);
+  }
+
+
+
+  int
+  run_parameter_file(const std::string &filename, std::ostream &log)
+  {
+    AssertThrow(std::filesystem::exists(filename),
+                dealii::ExcMessage("The parameter file '" + filename +
+                                   "' does not exist."));
+    dealii::ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input(filename);
+
+    const std::string directory = base::directory_of(filename);
+    LumpedRun         run;
+    run.parse_parameters(prm, directory);
+    return run.run(log);
+  }
+} // namespace kessel::apps

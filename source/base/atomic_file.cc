@@ -1,0 +1,87 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/base/atomic_file.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace kessel::base
+{
+  AtomicFile::AtomicFile(const std::string &filename)
+    : target(filename)
+    , temporary(filename + ".tmp" + std::to_string(::getpid()))
+    , out(temporary)
+  {
+    AssertThrow(out,
+                dealii::ExcMessage("Cannot write '" + filename +
+                                   "': check that its directory exists and "
+                                   "is writable."));
+    out.precision(16);
+  }
+
+
+
+  AtomicFile::~AtomicFile()
+  {
+    if (!committed)
+      {
+        out.close();
+        std::remove(temporary.c_str());
+      }
+  }
+
+
+
+  std::ostream &
+  AtomicFile::stream()
+  {
+    return out;
+  }
+
+
+
+  void
+  AtomicFile::commit()
+  {
+    out.flush();
+    AssertThrow(out, dealii::ExcMessage("Writing '" + target + "' failed."));
+    out.close();
+    std::error_code error;
+    std::filesystem::rename(temporary, target, error);
+    AssertThrow(!error,
+                dealii::ExcMessage("Cannot rename the finished output onto '" +
+                                   target + "': " + error.message()));
+    committed = true;
+  }
+
+
+
+  const std::string &
+  AtomicFile::filename() const
+  {
+    return target;
+  }
+
+
+
+  std::string
+  directory_of(const std::string &path)
+  {
+    const auto parent = std::filesystem::path(path).parent_path();
+    return parent.empty() ? "." : parent.string();
+  }
+
+
+
+  std::string
+  resolve_path(const std::string &path, const std::string &directory)
+  {
+    if (path.empty() || std::filesystem::path(path).is_absolute())
+      return path;
+    return (std::filesystem::path(directory) / path)
+      .lexically_normal()
+      .string();
+  }
+} // namespace kessel::base

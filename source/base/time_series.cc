@@ -1,0 +1,146 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/base/time_series.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace kessel::base
+{
+  TimeSeries::TimeSeries(const double value)
+    : sample_times{0.}
+    , sample_values{value}
+  {}
+
+
+
+  TimeSeries::TimeSeries(const std::vector<double> &times,
+                         const std::vector<double> &values,
+                         const std::string         &name)
+    : sample_times(times)
+    , sample_values(values)
+  {
+    AssertThrow(times.size() == values.size(),
+                dealii::ExcMessage(name + ": " + std::to_string(times.size()) +
+                                   " times but " +
+                                   std::to_string(values.size()) +
+                                   " values; give one value per time."));
+    AssertThrow(!times.empty(),
+                dealii::ExcMessage(name + ": the table is empty."));
+    if (times.size() == 1)
+      return;
+    for (std::size_t i = 1; i < times.size(); ++i)
+      AssertThrow(times[i] > times[i - 1],
+                  dealii::ExcMessage(
+                    name + ": times must increase strictly, but t[" +
+                    std::to_string(i) + "] = " + std::to_string(times[i]) +
+                    " s follows " + std::to_string(times[i - 1]) + " s."));
+    for (const double v : values)
+      AssertThrow(std::isfinite(v),
+                  dealii::ExcMessage(name + ": the table holds a value that "
+                                            "is not a finite number."));
+  }
+
+
+
+  std::size_t
+  TimeSeries::interval(const double t, double &wrapped) const
+  {
+    const double t0 = sample_times.front();
+    const double T  = period();
+    wrapped         = t0 + std::fmod(t - t0, T);
+    if (wrapped < t0)
+      wrapped += T;
+    // upper_bound gives the first sample after the time; the interval
+    // starts one before it.
+    const auto it =
+      std::upper_bound(sample_times.begin(), sample_times.end(), wrapped);
+    std::size_t k = (it == sample_times.begin()) ?
+                      0 :
+                      static_cast<std::size_t>(it - sample_times.begin()) - 1;
+    return std::min(k, sample_times.size() - 2);
+  }
+
+
+
+  double
+  TimeSeries::value(const double t) const
+  {
+    if (is_constant())
+      return sample_values.front();
+    double            tw;
+    const std::size_t k = interval(t, tw);
+    const double      h = sample_times[k + 1] - sample_times[k];
+    const double      w = (tw - sample_times[k]) / h;
+    return (1. - w) * sample_values[k] + w * sample_values[k + 1];
+  }
+
+
+
+  double
+  TimeSeries::derivative(const double t) const
+  {
+    if (is_constant())
+      return 0.;
+    double            tw;
+    const std::size_t k = interval(t, tw);
+    return (sample_values[k + 1] - sample_values[k]) /
+           (sample_times[k + 1] - sample_times[k]);
+  }
+
+
+
+  double
+  TimeSeries::time_average() const
+  {
+    if (is_constant())
+      return sample_values.front();
+    double integral = 0.;
+    for (std::size_t k = 0; k + 1 < sample_times.size(); ++k)
+      integral += 0.5 * (sample_values[k] + sample_values[k + 1]) *
+                  (sample_times[k + 1] - sample_times[k]);
+    return integral / period();
+  }
+
+
+
+  double
+  TimeSeries::sample_mean() const
+  {
+    return std::accumulate(sample_values.begin(), sample_values.end(), 0.) /
+           static_cast<double>(sample_values.size());
+  }
+
+
+
+  bool
+  TimeSeries::is_constant() const
+  {
+    return sample_times.size() == 1;
+  }
+
+
+
+  double
+  TimeSeries::period() const
+  {
+    return is_constant() ? 0. : sample_times.back() - sample_times.front();
+  }
+
+
+
+  const std::vector<double> &
+  TimeSeries::times() const
+  {
+    return sample_times;
+  }
+
+
+
+  const std::vector<double> &
+  TimeSeries::values() const
+  {
+    return sample_values;
+  }
+} // namespace kessel::base

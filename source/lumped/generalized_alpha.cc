@@ -1,0 +1,155 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/lumped/generalized_alpha.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace kessel::lumped
+{
+  GeneralizedAlpha::GeneralizedAlpha(const Network     &network,
+                                     const double       time_step,
+                                     const double       rho_infinity,
+                                     const double       absolute_tolerance,
+                                     const unsigned int max_iterations)
+    : GeneralizedAlpha(network,
+                       time_step,
+                       0.5 * (3. - rho_infinity) / (1. + rho_infinity),
+                       1. / (1. + rho_infinity),
+                       0.5 + 0.5 * (3. - rho_infinity) / (1. + rho_infinity) -
+                         1. / (1. + rho_infinity),
+                       absolute_tolerance,
+                       max_iterations)
+  {
+    AssertThrow(rho_infinity >= 0. && rho_infinity <= 1.,
+                dealii::ExcMessage("rho_infinity must lie in [0, 1], not " +
+                                   std::to_string(rho_infinity) + "."));
+  }
+
+
+
+  GeneralizedAlpha::GeneralizedAlpha(const Network     &network,
+                                     const double       time_step,
+                                     const double       alpha_m,
+                                     const double       alpha_f,
+                                     const double       gamma,
+                                     const double       absolute_tolerance,
+                                     const unsigned int max_iterations)
+    : network(network)
+    , dt(time_step)
+    , alpha_m(alpha_m)
+    , alpha_f(alpha_f)
+    , gamma(gamma)
+    , absolute_tolerance(absolute_tolerance)
+    , max_iterations(max_iterations)
+  {
+    AssertThrow(time_step > 0.,
+                dealii::ExcMessage("The time step must be positive."));
+    jacobian.reinit(network.sparsity_pattern());
+    direct_solver.set_structure(network.structure());
+    const unsigned int n = network.n_unknowns();
+    y_af.reinit(n);
+    ydot_am.reinit(n);
+    residual.reinit(n);
+  }
+
+
+
+  GeneralizedAlpha
+  GeneralizedAlpha::backward_euler(const Network     &network,
+                                   const double       time_step,
+                                   const double       absolute_tolerance,
+                                   const unsigned int max_iterations)
+  {
+    return GeneralizedAlpha(
+      network, time_step, 1., 1., 1., absolute_tolerance, max_iterations);
+  }
+
+
+
+  double
+  GeneralizedAlpha::time_step() const
+  {
+    return dt;
+  }
+
+
+
+  unsigned int
+  GeneralizedAlpha::n_factorizations() const
+  {
+    return factorization_count;
+  }
+
+
+
+  unsigned int
+  GeneralizedAlpha::step(State &state, const double time)
+  {
+    // Predictor: constant derivative, ydot_{n+1} = ydot_n and so
+    // y_{n+1} = y_n + dt ydot_n (the gamma relation holds); its residual is
+    // O(dt^2) for smooth solutions, which saves Newton iterations compared
+    // with svZeroDSolver's y_{n+1} = y_n. The converged step is the same.
+    ydot_am = state.ydot;
+    y_af    = state.y;
+    y_af.add(alpha_f * dt, state.ydot);
+
+    const double time_af = time + alpha_f * dt;
+    const double c_y     = alpha_f * gamma * dt;
+    const double c_ydot  = alpha_m;
+
+    // Simplified Newton: the factorised Jacobian is kept across iterations
+    // and steps and refreshed (assembled at the current iterate and
+    // factorised) only when an iteration reduces the residual by less than
+    // a factor 10. Linear networks thus factorise once per run; nonlinear
+    // ones (stenoses, valves) whenever their Jacobian has drifted. The
+    // converged solution satisfies the same residual tolerance as with a
+    // fresh Jacobian in every iteration.
+    unsigned int iteration     = 0;
+    double       previous_norm = 0.;
+    while (true)
+      {
+        network.assemble(
+          time_af, y_af, ydot_am, residual, nullptr, c_y, c_ydot);
+        const double residual_norm = residual.linfty_norm();
+        AssertThrow(std::isfinite(residual_norm),
+                    dealii::ExcMessage(
+                      "The 0D residual is not a finite number at t = " +
+                      std::to_string(time_af) +
+                      " s: check the parameters for zeros or overflow."));
+        if (residual_norm < absolute_tolerance)
+          break;
+        if (iteration >= max_iterations)
+          {
+            std::ostringstream message;
+            message << "Newton's method did not converge in " << max_iterations
+                    << " iterations at t = " << time_af
+                    << " s (largest residual " << residual_norm
+                    << ", absolute tolerance " << absolute_tolerance
+                    << "). Raise maximum_nonlinear_iterations, loosen "
+                       "absolute_tolerance, or reduce the time step.";
+            AssertThrow(false, dealii::ExcMessage(message.str()));
+          }
+        if (!factorized ||
+            (iteration > 0 && residual_norm > 0.1 * previous_norm))
+          {
+            network.assemble(
+              time_af, y_af, ydot_am, residual, &jacobian, c_y, c_ydot);
+            direct_solver.factorize(jacobian);
+            factorized = true;
+            ++factorization_count;
+          }
+        direct_solver.solve(residual); // residual := J^{-1} R
+        // The unknown is ydot_{n+1}; its increment moves both levels.
+        ydot_am.add(-alpha_m, residual);
+        y_af.add(-c_y, residual);
+        previous_norm = residual_norm;
+        ++iteration;
+      }
+
+    // Recover the end-of-step values from the intermediate levels.
+    state.y.sadd(1. - 1. / alpha_f, 1. / alpha_f, y_af);
+    state.ydot.sadd(1. - 1. / alpha_m, 1. / alpha_m, ydot_am);
+    return iteration;
+  }
+} // namespace kessel::lumped

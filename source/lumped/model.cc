@@ -1,0 +1,27 @@
+#include <kessel/lumped/model.h>
+
+namespace kessel::lumped
+{
+  std::vector<std::pair<std::string, unsigned int>>
+  Model::named_unknowns() const
+  {
+    std::vector<std::pair<std::string, unsigned int>> names;
+    for (unsigned int c = 0; c < connection_names.size(); ++c)
+      {
+        names.emplace_back("flow:" + connection_names[c],
+                           network.flow_index(c));
+        names.emplace_back("pressure:" + connection_names[c],
+                           network.pressure_index(c));
+      }
+    for (const auto &block : network.blocks())
+      {
+        const auto         internal = block->internal_variable_names();
+        const unsigned int offset =
+          block->variables.size() - block->n_internal_variables();
+        for (unsigned int i = 0; i < internal.size(); ++i)
+          names.emplace_back(internal[i] + ":" + block->name(),
+                             block->variables[offset + i]);
+      }
+    return names;
+  }
+} // namespace kessel::lumped

@@ -1,0 +1,185 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/lumped/simulator.h>
+
+#include <cmath>
+#include <set>
+
+namespace kessel::lumped
+{
+  namespace
+  {
+    /// svZeroDSolver's initial_condition: named values, pressure_all,
+    /// flow_all.
+    void
+    apply_initial_values(const Model                         &model,
+                         const std::map<std::string, double> &values,
+                         dealii::Vector<double>              &target,
+                         const std::string                   &what)
+    {
+      const auto            names = model.named_unknowns();
+      std::set<std::string> used;
+      for (const auto &[name, index] : names)
+        {
+          auto set = [&](const std::string &key) {
+            const auto it = values.find(key);
+            if (it == values.end())
+              return false;
+            target[index] = it->second;
+            used.insert(key);
+            return true;
+          };
+          if (set(name))
+            continue;
+          if (name.rfind("pressure:", 0) == 0 || name.rfind("P_c:", 0) == 0)
+            set("pressure_all");
+          else if (name.rfind("flow:", 0) == 0)
+            set("flow_all");
+        }
+      for (const auto &[key, value] : values)
+        AssertThrow(used.count(key) != 0 || key == "pressure_all" ||
+                      key == "flow_all",
+                    dealii::ExcMessage(what + " names the unknown '" + key +
+                                       "', which the model does not have."));
+    }
+  } // namespace
+
+
+
+  Results
+  simulate(
+    Model                                                  &model,
+    const StartDerivative                                   start,
+    const std::function<bool(unsigned int, const State &)> &cycle_callback)
+  {
+    const SimulationParameters &p       = model.parameters;
+    Network                    &network = model.network;
+    const unsigned int          N  = p.number_of_time_pts_per_cardiac_cycle;
+    const double                T  = model.period;
+    const double                dt = T / (N - 1);
+
+    Results results;
+    results.time_step = dt;
+    results.n_cycles  = p.number_of_cardiac_cycles;
+    if (p.use_cycle_to_cycle_error)
+      {
+        // svZeroDSolver: cycles from the slowest RCR time constant.
+        double tau_max = 0.;
+        for (const auto &b : model.boundaries)
+          if (b.rcr)
+            tau_max = std::max(tau_max, b.rcr->time_constant());
+        if (tau_max > 0.)
+          results.n_cycles = static_cast<unsigned int>(std::ceil(
+            -tau_max / T * std::log(p.cycle_to_cycle_percent_error / 100.)));
+      }
+
+    State state;
+    state.y.reinit(network.n_unknowns());
+    state.ydot.reinit(network.n_unknowns());
+    apply_initial_values(model,
+                         model.initial_values,
+                         state.y,
+                         "initial_condition");
+    apply_initial_values(model,
+                         model.initial_derivatives,
+                         state.ydot,
+                         "initial_condition_d");
+
+    if (p.steady_initial)
+      {
+        network.set_steady(true);
+        const double     dt_steady = T / 10.;
+        GeneralizedAlpha steady(network,
+                                dt_steady,
+                                p.rho_infinity,
+                                p.absolute_tolerance,
+                                p.maximum_nonlinear_iterations);
+        for (unsigned int i = 0; i < 31; ++i)
+          steady.step(state, dt_steady * i);
+        // Blocks that refer to the start state see the steady model's
+        // parameters (svZeroDSolver keeps Pim_0 at the mean).
+        network.initialize(0., state.y, state.ydot);
+        network.set_steady(false);
+      }
+    else
+      network.initialize(0., state.y, state.ydot);
+
+    if (start == StartDerivative::consistent)
+      {
+        // Two backward-Euler micro-steps of h = 1e-7 T: the first makes the
+        // algebraic unknowns consistent (its derivative holds their jump),
+        // the second yields a consistent derivative. The start moves by
+        // O(h) only.
+        const double h     = 1e-7 * T;
+        auto         micro = GeneralizedAlpha::backward_euler(
+          network, h, p.absolute_tolerance, p.maximum_nonlinear_iterations);
+        State first = state;
+        micro.step(first, 0.);
+        State second = first;
+        micro.step(second, h);
+        state.y    = first.y;
+        state.ydot = second.ydot;
+      }
+
+    GeneralizedAlpha integrator(network,
+                                dt,
+                                p.rho_infinity,
+                                p.absolute_tolerance,
+                                p.maximum_nonlinear_iterations);
+
+    // All-cycle output appends to the results; last-cycle output collects
+    // the current cycle and hands it over when it is complete, so the
+    // results always hold the last completed cycle, whether the run ends as
+    // planned or early (cycle_callback).
+    const unsigned int steps_per_cycle = N - 1;
+    const unsigned int n_steps         = steps_per_cycle * results.n_cycles + 1;
+    Results            cycle;
+    Results           &target = p.output_all_cycles ? results : cycle;
+    auto               store  = [&](const unsigned int i) {
+      target.times.push_back(dt * i);
+      target.y.push_back(state.y);
+      target.ydot.push_back(state.ydot);
+    };
+
+    unsigned int counter = 0;
+    store(0);
+    for (unsigned int i = 1; i < n_steps; ++i)
+      {
+        const unsigned int iterations = integrator.step(state, dt * (i - 1));
+        results.total_newton_iterations += iterations;
+        results.max_newton_iterations =
+          std::max(results.max_newton_iterations, iterations);
+        ++results.n_time_steps;
+        const bool cycle_end = (i % steps_per_cycle == 0);
+        if (++counter == p.output_interval ||
+            (cycle_end && !p.output_all_cycles))
+          {
+            store(i);
+            counter = 0;
+          }
+        if (!cycle_end)
+          continue;
+        if (!p.output_all_cycles)
+          {
+            // Times of the last cycle restart at 0, as in svZeroDSolver.
+            const double t0 = cycle.times.front();
+            results.times.clear();
+            for (const double t : cycle.times)
+              results.times.push_back(t - t0);
+            results.y.swap(cycle.y);
+            results.ydot.swap(cycle.ydot);
+            cycle.times.clear();
+            cycle.y.clear();
+            cycle.ydot.clear();
+            store(i);
+            counter = 0;
+          }
+        if (cycle_callback && !cycle_callback(i / steps_per_cycle - 1, state))
+          {
+            results.n_cycles = i / steps_per_cycle;
+            break;
+          }
+      }
+    return results;
+  }
+} // namespace kessel::lumped

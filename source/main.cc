@@ -1,0 +1,112 @@
+// The kessel command: parses the command line and hands over to an app.
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/mpi.h>
+
+#include <kessel/apps/lumped_run.h>
+#include <kessel/apps/run.h>
+#include <kessel/base/version.h>
+
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  const char *usage =
+    R"(Kessel: cardiovascular blood flow to its periodic state (CGS units).
+
+Usage:
+  kessel run IN.json [OUT.csv]   run an svZeroDSolver input; write its CSV
+                                 (to standard output without OUT.csv)
+  kessel run FILE.prm            run a Kessel parameter file
+  kessel FILE.prm | FILE.json    the same as `kessel run FILE`
+  kessel --print-parameters      print every parameter with its default
+  kessel --help                  this text
+  kessel --version               version and git revision
+)";
+
+  bool
+  ends_with(const std::string &s, const std::string &suffix)
+  {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  }
+
+  int
+  dispatch(std::vector<std::string> args)
+  {
+    if (args.empty() || args[0] == "--help" || args[0] == "-h" ||
+        args[0] == "help")
+      {
+        std::cout << usage;
+        return args.empty() ? 1 : 0;
+      }
+    if (args[0] == "--version")
+      {
+        std::cout << "kessel " << KESSEL_VERSION << " (git "
+                  << KESSEL_GIT_REVISION << ")\n";
+        return 0;
+      }
+    if (args[0] == "--print-parameters")
+      {
+        dealii::ParameterHandler prm;
+        kessel::apps::declare_parameters(prm);
+        prm.print_parameters(std::cout,
+                             dealii::ParameterHandler::OutputStyle::PRM);
+        return 0;
+      }
+    if (ends_with(args[0], ".prm") || ends_with(args[0], ".json"))
+      args.insert(args.begin(), "run");
+    if (args[0] == "run")
+      {
+        if (args.size() < 2 || args.size() > 3)
+          {
+            std::cerr << "kessel run: expected IN.json [OUT.csv] or "
+                         "FILE.prm\n\n"
+                      << usage;
+            return 2;
+          }
+        if (ends_with(args[1], ".prm"))
+          {
+            if (args.size() != 2)
+              {
+                std::cerr << "kessel run FILE.prm takes no further "
+                             "arguments\n";
+                return 2;
+              }
+            return kessel::apps::run_parameter_file(args[1], std::cout);
+          }
+        return kessel::apps::run_svzerod(args[1],
+                                         args.size() == 3 ? args[2] : "",
+                                         std::cout);
+      }
+    std::cerr << "kessel: unknown command '" << args[0] << "'\n\n" << usage;
+    return 2;
+  }
+} // namespace
+
+int
+main(int argc, char **argv)
+{
+  try
+    {
+      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      dealii::deal_II_exceptions::disable_abort_on_exception();
+      return dispatch(std::vector<std::string>(argv + 1, argv + argc));
+    }
+  catch (const dealii::ExceptionBase &e)
+    {
+      std::ostringstream message;
+      e.print_info(message);
+      std::string text = message.str();
+      text.erase(0, text.find_first_not_of(' '));
+      std::cerr << "Error: " << text << std::flush;
+      return 1;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "Error: " << e.what() << std::endl;
+      return 1;
+    }
+}
