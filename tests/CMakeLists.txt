@@ -7,3 +7,8 @@ set(TEST_TARGET kessel-bin)
 foreach(_area base lumped)
   add_subdirectory(${_area})
 endforeach()
+
+# Command-line behaviour (exit codes, messages, no lost results).
+add_test(NAME cli/failed_runs_keep_results
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/failed_runs_keep_results.sh
+          $<TARGET_FILE:kessel-bin>)

@@ -5,9 +5,23 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <sstream>
 
 namespace kessel::base
 {
+  namespace
+  {
+    std::string
+    format(const double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+  } // namespace
+
+
+
   TimeSeries::TimeSeries(const double value)
     : sample_times{0.}
     , sample_values{value}
@@ -34,8 +48,8 @@ namespace kessel::base
       AssertThrow(times[i] > times[i - 1],
                   dealii::ExcMessage(
                     name + ": times must increase strictly, but t[" +
-                    std::to_string(i) + "] = " + std::to_string(times[i]) +
-                    " s follows " + std::to_string(times[i - 1]) + " s."));
+                    std::to_string(i) + "] = " + format(times[i]) +
+                    " s follows " + format(times[i - 1]) + " s."));
     for (const double v : values)
       AssertThrow(std::isfinite(v),
                   dealii::ExcMessage(name + ": the table holds a value that "

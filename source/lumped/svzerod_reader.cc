@@ -186,7 +186,8 @@ namespace kessel::lumped
         }
       base::TimeSeries series(times,
                               samples,
-                              source + ": " + where + " '" + key + "'");
+                              source + ": " + where + ", table '" + key +
+                                "'");
       // All periodic tables share one cardiac period.
       const double T = series.period();
       if (!period)
@@ -406,12 +407,13 @@ namespace kessel::lumped
                 }
               catch (const dealii::ExceptionBase &e)
                 {
-                  fail(where +
-                       ": Rp >= 0, C > 0 and Rd > 0 are required "
-                       "(Rp = " +
-                       std::to_string(p.proximal_resistance) +
-                       ", C = " + std::to_string(p.capacitance) +
-                       ", Rd = " + std::to_string(p.distal_resistance) + ").");
+                  std::ostringstream m;
+                  m << where << ": Rp >= 0, C > 0 and Rd > 0 are required "
+                    << "(Rp = " << p.proximal_resistance
+                    << " dyn s/cm^5, C = " << p.capacitance
+                    << " cm^5/dyn, Rd = " << p.distal_resistance
+                    << " dyn s/cm^5).";
+                  fail(m.str());
                 }
               boundary.rcr = p;
               add(std::make_unique<WindkesselBC>(name, p));
