@@ -6,7 +6,9 @@
 #include <kessel/apps/run.h>
 #include <kessel/base/version.h>
 
+#include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -91,7 +93,12 @@ main(int argc, char **argv)
 {
   try
     {
-      dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+      // MPI start-up costs most of a second and the 0D solver does not need
+      // it: initialise MPI only when started by an MPI launcher.
+      std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
+      if (std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr ||
+          std::getenv("PMI_SIZE") != nullptr)
+        mpi.emplace(argc, argv, 1);
       dealii::deal_II_exceptions::disable_abort_on_exception();
       return dispatch(std::vector<std::string>(argv + 1, argv + argc));
     }
