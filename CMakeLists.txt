@@ -31,6 +31,8 @@ target_include_directories(kessel PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include)
 deal_ii_setup_target(kessel)
 target_include_directories(kessel PRIVATE ${KLU_INCLUDE_DIR})
+# Where `kessel periodicity --plot` finds contrib/plot_periodicity.py.
+target_compile_definitions(kessel PRIVATE KESSEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(kessel nlohmann_json::nlohmann_json ${KLU_LIBRARY})
 
 # The executable is called `kessel`; its CMake target needs another name

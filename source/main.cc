@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <kessel/apps/lumped_run.h>
+#include <kessel/apps/periodicity.h>
 #include <kessel/apps/run.h>
 #include <kessel/base/version.h>
 
@@ -23,6 +24,11 @@ Usage:
                                  (to standard output without OUT.csv)
   kessel run FILE.prm            run a Kessel parameter file
   kessel FILE.prm | FILE.json    the same as `kessel run FILE`
+  kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] [--output DIR]
+                 [--plot] [--start T0]
+                                 periodicity of outlet histories: cycle
+                                 means, cyclic and asymptotic errors against
+                                 each outlet's RCR limit cycle
   kessel --print-parameters      print every parameter with its default
   kessel --help                  this text
   kessel --version               version and git revision
@@ -58,6 +64,9 @@ Usage:
                              dealii::ParameterHandler::OutputStyle::PRM);
         return 0;
       }
+    if (args[0] == "periodicity")
+      return kessel::apps::periodicity_command(
+        std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
     if (ends_with(args[0], ".prm") || ends_with(args[0], ".json"))
       args.insert(args.begin(), "run");
     if (args[0] == "run")

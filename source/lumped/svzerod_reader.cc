@@ -186,8 +186,7 @@ namespace kessel::lumped
         }
       base::TimeSeries series(times,
                               samples,
-                              source + ": " + where + ", table '" + key +
-                                "'");
+                              source + ": " + where + ", table '" + key + "'");
       // All periodic tables share one cardiac period.
       const double T = series.period();
       if (!period)

@@ -13,7 +13,7 @@ main()
   using kessel::base::TimeSeries;
   // A triangle on [0.2, 1.2] s (period 1 s): 0 -> 4 -> 0 cm^3/s.
   const TimeSeries q({0.2, 0.7, 1.2}, {0., 4., 0.}, "triangle");
-  auto exact = [](double t) {
+  auto             exact = [](double t) {
     double s = std::fmod(t - 0.2, 1.0);
     if (s < 0)
       s += 1.0;
@@ -25,8 +25,9 @@ main()
   std::cout << "period " << q.period() << " s\n";
   std::cout << "max interpolation error below 1e-12: "
             << (max_error < 1e-12 ? "yes" : "no") << '\n';
-  std::cout << "value at 0.45 s: " << q.value(0.45) << ", at 2.45 s: "
-            << q.value(2.45) << ", at -0.55 s: " << q.value(-0.55) << '\n';
+  std::cout << "value at 0.45 s: " << q.value(0.45)
+            << ", at 2.45 s: " << q.value(2.45)
+            << ", at -0.55 s: " << q.value(-0.55) << '\n';
   std::cout << "derivative at 0.3 s: " << q.derivative(0.3)
             << ", at 1.0 s: " << q.derivative(1.0) << '\n';
   // Exact time average of the triangle: 2; arithmetic sample mean: 4/3.

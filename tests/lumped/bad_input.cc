@@ -74,8 +74,7 @@ main()
              "bc_values": {"R": -5.0, "Pd": 0.0}})",
            good_vessel)},
     {"vessel connected to nothing",
-     model(inflow,
-           vessel(R"({"R_poiseuille": 1.0})", R"({"inlet": "IN"})"))},
+     model(inflow, vessel(R"({"R_poiseuille": 1.0})", R"({"inlet": "IN"})"))},
     {"unused boundary condition",
      model(inflow + "," + outflow +
              R"(, {"bc_name": "SPARE", "bc_type": "RESISTANCE",

@@ -1,0 +1,33 @@
+#ifndef KESSEL_APPS_PERIODICITY_H
+#define KESSEL_APPS_PERIODICITY_H
+
+#include <kessel/periodicity/analysis.h>
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace kessel::apps
+{
+  /**
+   * `kessel periodicity RESULTS.csv BC.json [--tolerance 0.01]
+   * [--output DIR] [--plot] [--start T0]`: the periodicity analysis of
+   * outlet histories. Returns the exit code (0 also when not periodic: the
+   * verdict is a result, not an error).
+   */
+  int
+  periodicity_command(const std::vector<std::string> &arguments,
+                      std::ostream                   &log);
+
+  /// Writes the per-outlet, per-cycle table (periodicity.csv).
+  void
+  write_periodicity_csv(const periodicity::Analysis &analysis,
+                        std::ostream                &out);
+
+  /// Prints the readable table and the one-line verdict.
+  void
+  print_periodicity_report(const periodicity::Analysis &analysis,
+                           std::ostream                &out);
+} // namespace kessel::apps
+
+#endif
