@@ -7,6 +7,7 @@
 #include <kessel/apps/run.h>
 #include <kessel/base/version.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <iostream>
 #include <optional>
@@ -20,8 +21,12 @@ namespace
     R"(Kessel: cardiovascular blood flow to its periodic state (CGS units).
 
 Usage:
-  kessel run IN.json [OUT.csv]   run an svZeroDSolver input; write its CSV
-                                 (to standard output without OUT.csv)
+  kessel run IN.json [OUT.csv] [--until-periodic [TOL]] [--max-cycles N]
+                                 run an svZeroDSolver input; write its CSV
+                                 (to standard output without OUT.csv); with
+                                 --until-periodic, cycle by cycle until every
+                                 RCR outlet is within TOL (default 0.01) of
+                                 its periodic state
   kessel run FILE.prm            run a Kessel parameter file
   kessel FILE.prm | FILE.json    the same as `kessel run FILE`
   kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] [--output DIR]
@@ -71,26 +76,44 @@ Usage:
       args.insert(args.begin(), "run");
     if (args[0] == "run")
       {
-        if (args.size() < 2 || args.size() > 3)
+        // Options of 0D JSON runs.
+        double                   tolerance  = 0.;
+        unsigned int             max_cycles = 500;
+        std::vector<std::string> files;
+        for (std::size_t i = 1; i < args.size(); ++i)
+          if (args[i] == "--until-periodic")
+            {
+              tolerance = 0.01;
+              if (i + 1 < args.size() && !args[i + 1].empty() &&
+                  (std::isdigit(args[i + 1][0]) || args[i + 1][0] == '.'))
+                tolerance = std::stod(args[++i]);
+            }
+          else if (args[i] == "--max-cycles" && i + 1 < args.size())
+            max_cycles = std::stoul(args[++i]);
+          else
+            files.push_back(args[i]);
+        if (files.empty() || files.size() > 2)
           {
             std::cerr << "kessel run: expected IN.json [OUT.csv] or "
                          "FILE.prm\n\n"
                       << usage;
             return 2;
           }
-        if (ends_with(args[1], ".prm"))
+        if (ends_with(files[0], ".prm"))
           {
-            if (args.size() != 2)
+            if (files.size() != 1 || tolerance > 0.)
               {
                 std::cerr << "kessel run FILE.prm takes no further "
-                             "arguments\n";
+                             "arguments (set them in the file)\n";
                 return 2;
               }
-            return kessel::apps::run_parameter_file(args[1], std::cout);
+            return kessel::apps::run_parameter_file(files[0], std::cout);
           }
-        return kessel::apps::run_svzerod(args[1],
-                                         args.size() == 3 ? args[2] : "",
-                                         std::cout);
+        return kessel::apps::run_svzerod(files[0],
+                                         files.size() == 2 ? files[1] : "",
+                                         std::cout,
+                                         tolerance,
+                                         max_cycles);
       }
     std::cerr << "kessel: unknown command '" << args[0] << "'\n\n" << usage;
     return 2;

@@ -3,8 +3,10 @@
 # reference, compared by numdiff (absolute 1e-6, relative 1e-8).
 set(TEST_LIBRARIES kessel)
 set(TEST_TARGET kessel-bin)
-# Parameter files (.prm.in) see @KESSEL_SHARED_DATA@ and @SOURCE_DIR@.
-foreach(_area base lumped)
+# Parameter files (.prm.in) see @KESSEL_SHARED_DATA@ and @SOURCE_DIR@;
+# .cc tests see the macro KESSEL_SHARED_DATA.
+add_compile_definitions(KESSEL_SHARED_DATA="${KESSEL_SHARED_DATA}")
+foreach(_area base lumped periodicity)
   add_subdirectory(${_area})
 endforeach()
 

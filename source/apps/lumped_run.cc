@@ -2,11 +2,13 @@
 #include <deal.II/base/utilities.h>
 
 #include <kessel/apps/lumped_run.h>
+#include <kessel/apps/periodicity.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/table.h>
 #include <kessel/lumped/output.h>
 #include <kessel/lumped/simulator.h>
 #include <kessel/lumped/svzerod_reader.h>
+#include <kessel/periodicity/monitor.h>
 
 #include <filesystem>
 #include <iomanip>
@@ -39,6 +41,59 @@ namespace kessel::apps
              std::max(1u, results.n_time_steps)
         << " on average\n";
       log << s.str();
+    }
+
+    /**
+     * Runs @p model; with a positive @p tolerance cycle by cycle (at most
+     * @p maximum_cycles) until a periodicity::Monitor on its RCR outlets
+     * says every outlet is periodic, reporting that to @p log.
+     */
+    lumped::Results
+    run_model(lumped::Model                          &model,
+              const lumped::StartDerivative           start,
+              const double                            tolerance,
+              const unsigned int                      maximum_cycles,
+              std::ostream                           &log,
+              std::unique_ptr<periodicity::Analysis> &analysis)
+    {
+      if (tolerance <= 0.)
+        return lumped::simulate(model, start);
+
+      std::vector<periodicity::Monitor::Outlet> outlets;
+      std::vector<unsigned int>                 connections;
+      for (const auto &b : model.boundaries)
+        if (b.rcr)
+          {
+            outlets.push_back({b.name, *b.rcr});
+            connections.push_back(b.connection);
+          }
+      periodicity::Monitor monitor(outlets, model.period, tolerance);
+      model.parameters.number_of_cardiac_cycles = maximum_cycles;
+      model.parameters.use_cycle_to_cycle_error = false;
+      const auto         &net                   = model.network;
+      std::vector<double> flows(outlets.size()), pressures(outlets.size());
+      auto                results = lumped::simulate(
+        model,
+        start,
+        [&](unsigned int, const lumped::State &) {
+          return !monitor.cycle_completed();
+        },
+        [&](const double t, const lumped::State &state) {
+          for (std::size_t i = 0; i < connections.size(); ++i)
+            {
+              flows[i] = state.y[net.flow_index(connections[i])];
+              pressures[i] = state.y[net.pressure_index(connections[i])];
+            }
+          monitor.add_sample(t, flows, pressures);
+        });
+      analysis = std::make_unique<periodicity::Analysis>(monitor.analysis());
+      print_periodicity_report(*analysis, log);
+      if (analysis->converged)
+        log << "Periodic after " << results.n_cycles << " cardiac cycles\n";
+      else
+        log << "Not periodic after the maximum of " << maximum_cycles
+            << " cardiac cycles\n";
+      return results;
     }
 
     std::unique_ptr<lumped::Model>
@@ -115,8 +170,12 @@ namespace kessel::apps
     AssertThrow(!input_file.empty(),
                 dealii::ExcMessage("subsection Lumped: set 'Input file' to "
                                    "an svZeroDSolver JSON file."));
-    number_of_cycles = prm.get_integer("Number of cardiac cycles");
-    consistent_start = prm.get_bool("Consistent start");
+    number_of_cycles         = prm.get_integer("Number of cardiac cycles");
+    consistent_start         = prm.get_bool("Consistent start");
+    until_periodic_tolerance = prm.get_bool("Run until periodic") ?
+                                 prm.get_double("Periodicity tolerance") :
+                                 0.;
+    maximum_cycles = prm.get_integer("Maximum number of cardiac cycles");
     prm.leave_subsection();
 
     prm.enter_subsection("Verification");
@@ -144,10 +203,15 @@ namespace kessel::apps
       reference =
         base::Table::read(reference_file).without_names(skipped_names);
 
-    const auto results =
-      lumped::simulate(*model,
-                       consistent_start ? lumped::StartDerivative::consistent :
-                                          lumped::StartDerivative::svzerod);
+    std::unique_ptr<periodicity::Analysis> analysis;
+    const auto                             results =
+      run_model(*model,
+                consistent_start ? lumped::StartDerivative::consistent :
+                                   lumped::StartDerivative::svzerod,
+                until_periodic_tolerance,
+                maximum_cycles,
+                log,
+                analysis);
     print_summary(*model, results, log);
 
     std::filesystem::create_directories(output_directory);
@@ -163,8 +227,15 @@ namespace kessel::apps
       lumped::write_outlet_history(*model, results, file.stream());
       file.commit();
     }
-    log << "  wrote zerod.csv (svZeroDSolver layout) and outlets.csv "
-           "(outlet histories)\n";
+    if (analysis)
+      {
+        base::AtomicFile file(output_directory + "/periodicity.csv");
+        write_periodicity_csv(*analysis, file.stream());
+        file.commit();
+      }
+    log << "  wrote zerod.csv (svZeroDSolver layout), outlets.csv (outlet "
+           "histories)"
+        << (analysis ? ", periodicity.csv" : "") << '\n';
 
     if (reference_file.empty())
       return 0;
@@ -198,10 +269,20 @@ namespace kessel::apps
   int
   run_svzerod(const std::string &input,
               const std::string &output,
-              std::ostream      &log)
+              std::ostream      &log,
+              const double       until_periodic_tolerance,
+              const unsigned int maximum_cycles)
   {
-    auto       model   = read_model(input);
-    const auto results = lumped::simulate(*model);
+    auto                                   model = read_model(input);
+    std::unique_ptr<periodicity::Analysis> analysis;
+    // With the CSV on standard output, reports go to standard error.
+    std::ostream &report  = (output.empty() || output == "-") ? std::cerr : log;
+    const auto    results = run_model(*model,
+                                   lumped::StartDerivative::svzerod,
+                                   until_periodic_tolerance,
+                                   maximum_cycles,
+                                   report,
+                                   analysis);
     if (output.empty() || output == "-")
       {
         lumped::write_svzerod_csv(*model, results, std::cout);

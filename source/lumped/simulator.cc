@@ -50,7 +50,8 @@ namespace kessel::lumped
   simulate(
     Model                                                  &model,
     const StartDerivative                                   start,
-    const std::function<bool(unsigned int, const State &)> &cycle_callback)
+    const std::function<bool(unsigned int, const State &)> &cycle_callback,
+    const std::function<void(double, const State &)>       &step_callback)
   {
     const SimulationParameters &p       = model.parameters;
     Network                    &network = model.network;
@@ -143,6 +144,8 @@ namespace kessel::lumped
 
     unsigned int counter = 0;
     store(0);
+    if (step_callback)
+      step_callback(0., state);
     for (unsigned int i = 1; i < n_steps; ++i)
       {
         const unsigned int iterations = integrator.step(state, dt * (i - 1));
@@ -150,6 +153,8 @@ namespace kessel::lumped
         results.max_newton_iterations =
           std::max(results.max_newton_iterations, iterations);
         ++results.n_time_steps;
+        if (step_callback)
+          step_callback(dt * i, state);
         const bool cycle_end = (i % steps_per_cycle == 0);
         if (++counter == p.output_interval ||
             (cycle_end && !p.output_all_cycles))

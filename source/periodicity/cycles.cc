@@ -78,7 +78,13 @@ namespace kessel::periodicity
         ranges.emplace_back(first, last);
         first = last;
       }
+    // A single sample at the end of the last cycle closes it; it is no
+    // partial cycle.
     n_ignored_samples = times.size() - first;
+    if (n_ignored_samples == 1 && !ranges.empty() &&
+        std::abs(times.back() - (t_start + ranges.size() * period)) <
+          1e-9 * period)
+      n_ignored_samples = 0;
   }
 
 

@@ -48,6 +48,36 @@ cat > "$dir/diverging.json" <<'JSON'
 JSON
 check_failed_run "solver failure" "$dir/diverging.json" "did not converge"
 
+# kessel periodicity: bad input gets a message and a non-zero exit.
+check_periodicity() {
+  title=$1 results=$2 bcs=$3 message=$4
+  if "$kessel" periodicity "$results" "$bcs" --output "$dir/p" > "$dir/stdout" 2> "$dir/stderr"; then
+    echo "FAIL: periodicity: $title: accepted"; failures=$((failures + 1)); return
+  fi
+  if ! grep -q "$message" "$dir/stderr"; then
+    echo "FAIL: periodicity: $title: no message '$message':"; cat "$dir/stderr"
+    failures=$((failures + 1)); return
+  fi
+  echo "ok: periodicity: $title"
+}
+printf '{"period_s": 1.0, "rcr": {"out": {"Rp": 100, "C": 1e-4, "Rd": 1000, "Po": 0}}}' > "$dir/bc.json"
+printf '{"period_s": 1.0, "rcr": {"out": {"Rp": 100, "C": 0, "Rd": 1000}}}' > "$dir/bc_bad.json"
+awk 'BEGIN { print "time,Q_out,p_out"; for (i = 0; i <= 40; ++i) printf "%g,%g,%g\n", i / 20, 1 + i % 3, 1000 + i }' > "$dir/good.csv"
+awk 'BEGIN { print "time,Q_other,p_other"; for (i = 0; i <= 40; ++i) printf "%g,1,1000\n", i / 20 }' > "$dir/missing.csv"
+awk 'BEGIN { print "time,Q_out,p_out"; for (i = 0; i <= 40; ++i) printf "%g,1,1000\n", (i == 7 ? 0.1 : i / 20) }' > "$dir/nonmonotone.csv"
+awk 'BEGIN { print "time,Q_out,p_out"; for (i = 0; i <= 10; ++i) printf "%g,1,1000\n", i / 20 }' > "$dir/short.csv"
+check_periodicity "missing column" "$dir/missing.csv" "$dir/bc.json" "no Q_<outlet> and p_<outlet> columns for out"
+check_periodicity "non-monotone time" "$dir/nonmonotone.csv" "$dir/bc.json" "must increase strictly"
+check_periodicity "less than a cycle" "$dir/short.csv" "$dir/bc.json" "no complete cardiac cycle"
+check_periodicity "zero capacitance" "$dir/good.csv" "$dir/bc_bad.json" "C > 0"
+if "$kessel" periodicity "$dir/good.csv" "$dir/bc.json" --output "$dir/p" > "$dir/stdout" 2>&1 &&
+   grep -q "^outlet,cycle,tau_over_T,alpha,mean_flow,mean_pressure,mean_pressure_periodic,asymptotic_error,cyclic_error" "$dir/p/periodicity.csv" &&
+   [ "$(wc -l < "$dir/p/periodicity.csv")" -eq 3 ]; then
+  echo "ok: periodicity: good input, two cycles"
+else
+  echo "FAIL: periodicity: good input"; cat "$dir/stdout"; failures=$((failures + 1))
+fi
+
 "$kessel" --help > /dev/null || { echo "FAIL: --help"; failures=$((failures + 1)); }
 "$kessel" --version | grep -q "^kessel [0-9]" || { echo "FAIL: --version"; failures=$((failures + 1)); }
 if "$kessel" frobnicate > /dev/null 2>&1; then

@@ -33,6 +33,9 @@ namespace kessel::apps
     std::string  output_directory;
     unsigned int number_of_cycles = 0;
     bool         consistent_start = false;
+    /// Run cycle by cycle until every RCR outlet is periodic (0: off).
+    double       until_periodic_tolerance = 0.;
+    unsigned int maximum_cycles           = 500;
 
     std::string              reference_file;
     std::vector<std::string> reference_columns;
@@ -41,14 +44,17 @@ namespace kessel::apps
   };
 
   /**
-   * `kessel run IN.json [OUT.csv]`: an svZeroDSolver input written as
-   * svZeroDSolver does (to standard output without OUT.csv). Returns the exit
-   * code.
+   * `kessel run IN.json [OUT.csv] [--until-periodic [TOL]] [--max-cycles N]`:
+   * an svZeroDSolver input written as svZeroDSolver does (to standard output
+   * without OUT.csv); with a tolerance, cycle by cycle until every RCR
+   * outlet is within TOL of its periodic state. Returns the exit code.
    */
   int
   run_svzerod(const std::string &input,
               const std::string &output,
-              std::ostream      &log);
+              std::ostream      &log,
+              const double       until_periodic_tolerance = 0.,
+              const unsigned int maximum_cycles           = 500);
 } // namespace kessel::apps
 
 #endif

@@ -48,12 +48,15 @@ namespace kessel::lumped
    * @p cycle_callback, if given, is called after every completed cycle with
    * the cycle index (0-based) and the current state; returning false stops
    * the run after that cycle (used for run-until-periodic).
+   * @p step_callback, if given, sees the start state and the state after
+   * every step with its time.
    */
   Results
-  simulate(Model                &model,
-           const StartDerivative start = StartDerivative::svzerod,
-           const std::function<bool(unsigned int, const State &)>
-             &cycle_callback = {});
+  simulate(
+    Model                &model,
+    const StartDerivative start = StartDerivative::svzerod,
+    const std::function<bool(unsigned int, const State &)> &cycle_callback = {},
+    const std::function<void(double, const State &)>       &step_callback = {});
 } // namespace kessel::lumped
 
 #endif
