@@ -123,6 +123,21 @@ namespace kessel::apps
                       dealii::Patterns::Integer(0),
                       "Cycles to run; 0 keeps number_of_cardiac_cycles of the "
                       "input file.");
+    prm.declare_entry("Run until periodic",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Run cycle by cycle until every RCR outlet's asymptotic "
+                      "error (and flow cyclic error) is below the periodicity "
+                      "tolerance, instead of a fixed number of cycles.");
+    prm.declare_entry("Periodicity tolerance",
+                      "0.01",
+                      dealii::Patterns::Double(0., 1.),
+                      "Tolerance of the periodicity criterion (a fraction, "
+                      "0.01 = 1 %).");
+    prm.declare_entry("Maximum number of cardiac cycles",
+                      "500",
+                      dealii::Patterns::Integer(1),
+                      "Upper limit on the cycles of a run until periodic.");
     prm.declare_entry("Consistent start",
                       "false",
                       dealii::Patterns::Bool(),
