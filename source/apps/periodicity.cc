@@ -54,7 +54,7 @@ namespace kessel::apps
     out << "outlet,cycle,tau_over_T,alpha,mean_flow,mean_pressure,"
            "mean_pressure_periodic,asymptotic_error,cyclic_error,"
            "flow_cyclic_error,pointwise_error,cycles_to_tolerance,"
-           "cycles_from_rest,converged\n";
+           "cycles_from_rest,converged,tau_s,observed_tau_s\n";
     for (const auto &o : analysis.outlets)
       for (const auto &m : o.cycles)
         out << o.name << ',' << m.cycle << ',' << number(o.tau_over_T) << ','
@@ -65,7 +65,8 @@ namespace kessel::apps
             << ',' << number(m.flow_cyclic_error) << ','
             << number(m.pointwise_error) << ',' << m.cycles_to_tolerance << ','
             << o.cycles_from_rest << ',' << (m.converged ? "true" : "false")
-            << '\n';
+            << ',' << number(o.rcr.time_constant()) << ','
+            << number(o.observed_tau) << '\n';
   }
 
 
