@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <kessel/base/table.h>
+#include <kessel/base/text_file.h>
 
 #include <nlohmann/json.hpp>
 
@@ -148,18 +149,7 @@ namespace kessel::base
   Table
   Table::parse_pandas_json(const std::string &text, const std::string &source)
   {
-    using json = nlohmann::json;
-    json root;
-    try
-      {
-        root = json::parse(text);
-      }
-    catch (const json::parse_error &e)
-      {
-        AssertThrow(false,
-                    dealii::ExcMessage(source +
-                                       " is not valid JSON: " + e.what()));
-      }
+    const auto root = parse_json(text, source);
     AssertThrow(root.is_object() && !root.empty(),
                 dealii::ExcMessage(source + ": expected pandas JSON "
                                             "{column: {row: value}}."));
@@ -208,9 +198,7 @@ namespace kessel::base
     if (filename.size() >= 5 &&
         filename.compare(filename.size() - 5, 5, ".json") == 0)
       {
-        std::stringstream buffer;
-        buffer << in.rdbuf();
-        return parse_pandas_json(buffer.str(), filename);
+        return parse_pandas_json(read_text_file(filename, "table"), filename);
       }
     return parse_csv(in, filename);
   }

@@ -7,12 +7,12 @@
 
 namespace kessel::lumped
 {
-  GeneralizedAlpha::GeneralizedAlpha(const Network     &network,
+  GeneralizedAlpha::GeneralizedAlpha(DAESystem         &system,
                                      const double       time_step,
                                      const double       rho_infinity,
                                      const double       absolute_tolerance,
                                      const unsigned int max_iterations)
-    : GeneralizedAlpha(network,
+    : GeneralizedAlpha(system,
                        time_step,
                        0.5 * (3. - rho_infinity) / (1. + rho_infinity),
                        1. / (1. + rho_infinity),
@@ -28,14 +28,14 @@ namespace kessel::lumped
 
 
 
-  GeneralizedAlpha::GeneralizedAlpha(const Network     &network,
+  GeneralizedAlpha::GeneralizedAlpha(DAESystem         &system,
                                      const double       time_step,
                                      const double       alpha_m,
                                      const double       alpha_f,
                                      const double       gamma,
                                      const double       absolute_tolerance,
                                      const unsigned int max_iterations)
-    : network(network)
+    : system(system)
     , dt(time_step)
     , alpha_m(alpha_m)
     , alpha_f(alpha_f)
@@ -45,9 +45,9 @@ namespace kessel::lumped
   {
     AssertThrow(time_step > 0.,
                 dealii::ExcMessage("The time step must be positive."));
-    jacobian.reinit(network.sparsity_pattern());
-    direct_solver.set_structure(network.structure());
-    const unsigned int n = network.n_unknowns();
+    jacobian.reinit(system.sparsity_pattern());
+    direct_solver.set_structure(system.structure());
+    const unsigned int n = system.n_unknowns();
     y_af.reinit(n);
     ydot_am.reinit(n);
     residual.reinit(n);
@@ -56,13 +56,13 @@ namespace kessel::lumped
 
 
   GeneralizedAlpha
-  GeneralizedAlpha::backward_euler(const Network     &network,
+  GeneralizedAlpha::backward_euler(DAESystem         &system,
                                    const double       time_step,
                                    const double       absolute_tolerance,
                                    const unsigned int max_iterations)
   {
     return GeneralizedAlpha(
-      network, time_step, 1., 1., 1., absolute_tolerance, max_iterations);
+      system, time_step, 1., 1., 1., absolute_tolerance, max_iterations);
   }
 
 
@@ -95,8 +95,10 @@ namespace kessel::lumped
     y_af.add(alpha_f * dt, state.ydot);
 
     const double time_af = time + alpha_f * dt;
-    const double c_y     = alpha_f * gamma * dt;
-    const double c_ydot  = alpha_m;
+    const State  old_state{state.y, state.ydot};
+    system.begin_step({time, dt, alpha_m, alpha_f, gamma, &old_state});
+    const double c_y    = alpha_f * gamma * dt;
+    const double c_ydot = alpha_m;
 
     // Simplified Newton: the factorised Jacobian is kept across iterations
     // and steps and refreshed (assembled at the current iterate and
@@ -109,8 +111,7 @@ namespace kessel::lumped
     double       previous_norm = 0.;
     while (true)
       {
-        network.assemble(
-          time_af, y_af, ydot_am, residual, nullptr, c_y, c_ydot);
+        system.assemble(time_af, y_af, ydot_am, residual, nullptr, c_y, c_ydot);
         const double residual_norm = residual.linfty_norm();
         AssertThrow(std::isfinite(residual_norm),
                     dealii::ExcMessage(
@@ -133,7 +134,7 @@ namespace kessel::lumped
         if (!factorized ||
             (iteration > 0 && residual_norm > 0.1 * previous_norm))
           {
-            network.assemble(
+            system.assemble(
               time_af, y_af, ydot_am, residual, &jacobian, c_y, c_ydot);
             direct_solver.factorize(jacobian);
             factorized = true;
@@ -150,6 +151,7 @@ namespace kessel::lumped
     // Recover the end-of-step values from the intermediate levels.
     state.y.sadd(1. - 1. / alpha_f, 1. / alpha_f, y_af);
     state.ydot.sadd(1. - 1. / alpha_m, 1. / alpha_m, ydot_am);
+    system.end_step(state, time + dt);
     return iteration;
   }
 } // namespace kessel::lumped

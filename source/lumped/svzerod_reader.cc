@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <kessel/base/text_file.h>
 #include <kessel/lumped/blood_vessel.h>
 #include <kessel/lumped/coronary.h>
 #include <kessel/lumped/junctions.h>
@@ -701,18 +702,8 @@ namespace kessel::lumped
   std::unique_ptr<Model>
   parse_svzerod_json(const std::string &text, const std::string &source)
   {
-    json root;
-    try
-      {
-        root = json::parse(text);
-      }
-    catch (const json::parse_error &e)
-      {
-        AssertThrow(false,
-                    dealii::ExcMessage(source +
-                                       " is not valid JSON: " + e.what()));
-      }
-    auto model = std::make_unique<Model>();
+    const json root  = base::parse_json(text, source);
+    auto       model = std::make_unique<Model>();
     try
       {
         Reader(source, *model).read(root);
@@ -730,12 +721,7 @@ namespace kessel::lumped
   std::unique_ptr<Model>
   read_svzerod_json(const std::string &filename)
   {
-    std::ifstream in(filename);
-    AssertThrow(in,
-                dealii::ExcMessage("Cannot open the 0D input file '" +
-                                   filename + "'."));
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parse_svzerod_json(buffer.str(), filename);
+    return parse_svzerod_json(base::read_text_file(filename, "0D input file"),
+                              filename);
   }
 } // namespace kessel::lumped

@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <kessel/base/text_file.h>
 #include <kessel/lumped/svzerod_reader.h>
 #include <kessel/periodicity/outlet_models.h>
 
@@ -14,29 +15,15 @@ namespace kessel::periodicity
   read_outlet_models(const std::string &filename)
   {
     using json = nlohmann::json;
-    std::ifstream in(filename);
-    AssertThrow(in,
-                dealii::ExcMessage("Cannot open the outlet model file '" +
-                                   filename + "'."));
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    json root;
-    try
-      {
-        root = json::parse(buffer.str());
-      }
-    catch (const json::parse_error &e)
-      {
-        AssertThrow(false,
-                    dealii::ExcMessage(filename +
-                                       " is not valid JSON: " + e.what()));
-      }
+    const std::string text =
+      base::read_text_file(filename, "outlet model file");
+    const json root = base::parse_json(text, filename);
 
     OutletModels models;
     if (root.contains("simulation_parameters"))
       {
         // An svZeroDSolver input: its RCR outlets and period.
-        const auto model = lumped::parse_svzerod_json(buffer.str(), filename);
+        const auto model = lumped::parse_svzerod_json(text, filename);
         models.period    = model->period;
         for (const auto &b : model->boundaries)
           if (b.rcr)

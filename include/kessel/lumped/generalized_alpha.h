@@ -5,20 +5,14 @@
 #include <deal.II/lac/vector.h>
 
 #include <kessel/base/sparse_direct.h>
-#include <kessel/lumped/network.h>
+#include <kessel/lumped/dae_system.h>
 
 namespace kessel::lumped
 {
-  /// The solution y and its time derivative ydot at one time.
-  struct State
-  {
-    dealii::Vector<double> y;
-    dealii::Vector<double> ydot;
-  };
-
   /**
    * Generalised-alpha for first-order systems (Jansen, Whiting & Hulbert
-   * 2000) applied to the network DAE E(y) ydot + F y + c(y, t) = 0:
+   * 2000) applied to a DAESystem (the 0D network E(y) ydot + F y + c(y, t)
+   * = 0, a 1D model):
    * alpha_m = (3 - rho)/(2 (1 + rho)), alpha_f = 1/(1 + rho),
    * gamma = 1/2 + alpha_m - alpha_f. All equations, algebraic ones included,
    * hold at the intermediate levels y_{n+alpha_f}, ydot_{n+alpha_m} and time
@@ -33,7 +27,7 @@ namespace kessel::lumped
   class GeneralizedAlpha
   {
   public:
-    GeneralizedAlpha(const Network     &network,
+    GeneralizedAlpha(DAESystem         &system,
                      const double       time_step,
                      const double       rho_infinity,
                      const double       absolute_tolerance,
@@ -45,7 +39,7 @@ namespace kessel::lumped
      * later steps; used for the consistent start.
      */
     static GeneralizedAlpha
-    backward_euler(const Network     &network,
+    backward_euler(DAESystem         &system,
                    const double       time_step,
                    const double       absolute_tolerance,
                    const unsigned int max_iterations);
@@ -66,7 +60,7 @@ namespace kessel::lumped
     n_factorizations() const;
 
   private:
-    GeneralizedAlpha(const Network     &network,
+    GeneralizedAlpha(DAESystem         &system,
                      const double       time_step,
                      const double       alpha_m,
                      const double       alpha_f,
@@ -74,7 +68,7 @@ namespace kessel::lumped
                      const double       absolute_tolerance,
                      const unsigned int max_iterations);
 
-    const Network     &network;
+    DAESystem         &system;
     const double       dt;
     const double       alpha_m;
     const double       alpha_f;

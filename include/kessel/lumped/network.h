@@ -7,6 +7,7 @@
 #include <deal.II/lac/vector.h>
 
 #include <kessel/lumped/block.h>
+#include <kessel/lumped/dae_system.h>
 
 #include <map>
 #include <memory>
@@ -22,7 +23,7 @@ namespace kessel::lumped
    * the DAE square. finalize() numbers unknowns and equations and builds the
    * sparsity pattern of the Newton matrix once.
    */
-  class Network
+  class Network : public DAESystem
   {
   public:
     /// Adds a connection and returns its index. @p name is used in
@@ -42,7 +43,7 @@ namespace kessel::lumped
     finalize();
 
     unsigned int
-    n_unknowns() const;
+    n_unknowns() const override;
 
     unsigned int
     pressure_index(const unsigned int connection) const;
@@ -58,12 +59,12 @@ namespace kessel::lumped
     blocks() const;
 
     const dealii::SparsityPattern &
-    sparsity_pattern() const;
+    sparsity_pattern() const override;
 
     /// The entries the Newton matrix really has (sparsity_pattern() adds
     /// the diagonal, as deal.II does for every square pattern).
     const dealii::DynamicSparsityPattern &
-    structure() const;
+    structure() const override;
 
     /**
      * Residual R(y, ydot, t) into @p residual (overwritten) and, if
@@ -77,7 +78,7 @@ namespace kessel::lumped
              dealii::Vector<double>       &residual,
              dealii::SparseMatrix<double> *jacobian,
              const double                  coefficient_y,
-             const double                  coefficient_ydot) const;
+             const double                  coefficient_ydot) const override;
 
     /// Hands every block its local start values (Block::initialize).
     void
