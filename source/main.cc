@@ -3,6 +3,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <kessel/apps/lumped_run.h>
+#include <kessel/apps/oned_run.h>
 #include <kessel/apps/periodicity.h>
 #include <kessel/apps/run.h>
 #include <kessel/base/version.h>
@@ -27,6 +28,9 @@ Usage:
                                  --until-periodic, cycle by cycle until every
                                  RCR outlet is within TOL (default 0.01) of
                                  its periodic state
+  kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N] [--output DIR]
+                                 run an svOneDSolver 1D input: svOneDSolver's
+                                 .dat files and outlets.csv in DIR
   kessel run FILE.prm            run a Kessel parameter file
   kessel FILE.prm | FILE.json    the same as `kessel run FILE`
   kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] [--output DIR]
@@ -79,6 +83,7 @@ Usage:
         // Options of 0D JSON runs.
         double                   tolerance  = 0.;
         unsigned int             max_cycles = 500;
+        std::string              output_directory;
         std::vector<std::string> files;
         for (std::size_t i = 1; i < args.size(); ++i)
           if (args[i] == "--until-periodic")
@@ -90,6 +95,8 @@ Usage:
             }
           else if (args[i] == "--max-cycles" && i + 1 < args.size())
             max_cycles = std::stoul(args[++i]);
+          else if (args[i] == "--output" && i + 1 < args.size())
+            output_directory = args[++i];
           else
             files.push_back(args[i]);
         if (files.empty() || files.size() > 2)
@@ -98,6 +105,17 @@ Usage:
                          "FILE.prm\n\n"
                       << usage;
             return 2;
+          }
+        if (ends_with(files[0], ".in"))
+          {
+            if (files.size() != 1)
+              {
+                std::cerr << "kessel run MODEL.in: results go to --output "
+                             "DIR\n";
+                return 2;
+              }
+            return kessel::apps::run_svoned(
+              files[0], output_directory, tolerance, max_cycles, std::cout);
           }
         if (ends_with(files[0], ".prm"))
           {

@@ -2,13 +2,13 @@
 #include <deal.II/base/utilities.h>
 
 #include <kessel/apps/lumped_run.h>
-#include <kessel/apps/periodicity.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/table.h>
 #include <kessel/lumped/output.h>
 #include <kessel/lumped/simulator.h>
 #include <kessel/lumped/svzerod_reader.h>
 #include <kessel/periodicity/monitor.h>
+#include <kessel/periodicity/report.h>
 
 #include <filesystem>
 #include <iomanip>
@@ -87,7 +87,7 @@ namespace kessel::apps
           monitor.add_sample(t, flows, pressures);
         });
       analysis = std::make_unique<periodicity::Analysis>(monitor.analysis());
-      print_periodicity_report(*analysis, log);
+      periodicity::print_periodicity_report(*analysis, log);
       if (analysis->converged)
         log << "Periodic after " << results.n_cycles << " cardiac cycles\n";
       else
@@ -245,7 +245,7 @@ namespace kessel::apps
     if (analysis)
       {
         base::AtomicFile file(output_directory + "/periodicity.csv");
-        write_periodicity_csv(*analysis, file.stream());
+        periodicity::write_periodicity_csv(*analysis, file.stream());
         file.commit();
       }
     log << "  wrote zerod.csv (svZeroDSolver layout), outlets.csv (outlet "

@@ -75,6 +75,14 @@ namespace kessel::lumped
 
 
 
+  void
+  GeneralizedAlpha::set_increment_tolerance(const double tolerance)
+  {
+    increment_tolerance = tolerance;
+  }
+
+
+
   unsigned int
   GeneralizedAlpha::n_factorizations() const
   {
@@ -107,8 +115,9 @@ namespace kessel::lumped
     // ones (stenoses, valves) whenever their Jacobian has drifted. The
     // converged solution satisfies the same residual tolerance as with a
     // fresh Jacobian in every iteration.
-    unsigned int iteration     = 0;
-    double       previous_norm = 0.;
+    unsigned int iteration          = 0;
+    double       previous_increment = 0.;
+    double       previous_norm      = 0.;
     while (true)
       {
         system.assemble(time_af, y_af, ydot_am, residual, nullptr, c_y, c_ydot);
@@ -146,6 +155,26 @@ namespace kessel::lumped
         y_af.add(-c_y, residual);
         previous_norm = residual_norm;
         ++iteration;
+        // Stagnation at round-off: the update of y_{n+1} is negligible
+        // (stiff systems whose residual floor lies above the tolerance).
+        if (increment_tolerance > 0.)
+          {
+            // Entry by entry, relative to the entry (floored at 1e-8 of the
+            // largest, for entries near zero).
+            const double floor   = 1e-8 * y_af.linfty_norm();
+            double       largest = 0.;
+            for (unsigned int i = 0; i < y_af.size(); ++i)
+              largest = std::max(largest,
+                                 gamma * dt * std::abs(residual[i]) /
+                                   (std::abs(y_af[i]) + floor));
+            // Converged, or stuck at round-off: tiny updates that no longer
+            // shrink.
+            if (largest <= increment_tolerance ||
+                (largest <= 1e3 * increment_tolerance &&
+                 largest >= 0.5 * previous_increment))
+              break;
+            previous_increment = largest;
+          }
       }
 
     // Recover the end-of-step values from the intermediate levels.

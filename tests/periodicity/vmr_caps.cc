@@ -4,9 +4,9 @@
 // not periodic: its cycle-mean pressures lie 1.4-1.5 % from the RCR limit
 // cycle; 0140_2001 (tau/T ~ 1.6) is within 0.1 %.
 
-#include <kessel/apps/periodicity.h>
 #include <kessel/base/table.h>
 #include <kessel/periodicity/outlet_models.h>
+#include <kessel/periodicity/report.h>
 
 #include <iostream>
 
@@ -28,6 +28,6 @@ main()
       const auto  analysis =
         periodicity::analyse(time, outlets, bcs.period, 0.01, time.front());
       std::cout << "== " << model << '\n';
-      apps::print_periodicity_report(analysis, std::cout);
+      periodicity::print_periodicity_report(analysis, std::cout);
     }
 }

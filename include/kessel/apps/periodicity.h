@@ -19,15 +19,6 @@ namespace kessel::apps
   periodicity_command(const std::vector<std::string> &arguments,
                       std::ostream                   &log);
 
-  /// Writes the per-outlet, per-cycle table (periodicity.csv).
-  void
-  write_periodicity_csv(const periodicity::Analysis &analysis,
-                        std::ostream                &out);
-
-  /// Prints the readable table and the one-line verdict.
-  void
-  print_periodicity_report(const periodicity::Analysis &analysis,
-                           std::ostream                &out);
 } // namespace kessel::apps
 
 #endif

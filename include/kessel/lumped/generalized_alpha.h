@@ -55,6 +55,15 @@ namespace kessel::lumped
     double
     time_step() const;
 
+    /**
+     * Also accept a step when an update changes every entry of y_{n+1} by
+     * less than @p tolerance relative to that entry (0, the default: never).
+     * For stiff systems (nearly rigid 1D walls) whose residual cannot reach
+     * the absolute tolerance in floating point.
+     */
+    void
+    set_increment_tolerance(const double tolerance);
+
     /// How often the Newton matrix was factorised so far.
     unsigned int
     n_factorizations() const;
@@ -78,6 +87,7 @@ namespace kessel::lumped
 
     dealii::SparseMatrix<double> jacobian;
     bool                         factorized          = false;
+    double                       increment_tolerance = 0.;
     unsigned int                 factorization_count = 0;
     base::SparseDirectKLU        direct_solver;
     dealii::Vector<double>       y_af, ydot_am, residual;

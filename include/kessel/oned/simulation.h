@@ -1,0 +1,54 @@
+#ifndef KESSEL_ONED_SIMULATION_H
+#define KESSEL_ONED_SIMULATION_H
+
+#include <kessel/oned/model.h>
+#include <kessel/periodicity/analysis.h>
+
+#include <memory>
+#include <ostream>
+#include <string>
+
+namespace kessel::oned
+{
+  struct RunOptions
+  {
+    /// Run cycle by cycle until every RCR outlet is periodic (0: run
+    /// SOLVEROPTIONS' maxSteps).
+    double       until_periodic_tolerance = 0.;
+    unsigned int maximum_cycles           = 100;
+    /**
+     * Generalised-alpha spectral radius. 0 (still second order) annihilates
+     * the under-resolved wave modes excited by an impulsive start within a
+     * few steps, as svOneDSolver's backward Euler does; 0.5 leaves them
+     * ringing for hundreds of steps.
+     */
+    double      rho_infinity     = 0.;
+    std::string output_directory = ".";
+  };
+
+  struct RunSummary
+  {
+    unsigned int                           n_steps                 = 0;
+    unsigned int                           n_cycles                = 0;
+    unsigned int                           total_newton_iterations = 0;
+    std::unique_ptr<periodicity::Analysis> periodicity;
+  };
+
+  /**
+   * Runs a 1D model and writes, into the output directory:
+   * - svOneDSolver's text files <MODEL><segment>_{flow,area,pressure}.dat
+   *   (a line per node from inlet to outlet, a column per saved state, the
+   *   first column at the start; with run-until-periodic the saved states of
+   *   the last, periodic cycle);
+   * - outlets.csv: time, Q_<segment>, p_<segment> of every outlet at every
+   *   step (cm^3/s, dyn/cm^2), the layout of `kessel periodicity`;
+   * - periodicity.csv when running until periodic.
+   * Progress and the periodicity report go to @p log. A failure (negative
+   * area, no Newton convergence) stops the run with a message, after the
+   * outlet history so far has been written.
+   */
+  RunSummary
+  run(const Model &model, const RunOptions &options, std::ostream &log);
+} // namespace kessel::oned
+
+#endif

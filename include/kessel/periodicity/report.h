@@ -1,0 +1,19 @@
+#ifndef KESSEL_PERIODICITY_REPORT_H
+#define KESSEL_PERIODICITY_REPORT_H
+
+#include <kessel/periodicity/analysis.h>
+
+#include <ostream>
+
+namespace kessel::periodicity
+{
+  /// Writes the per-outlet, per-cycle table (periodicity.csv).
+  void
+  write_periodicity_csv(const Analysis &analysis, std::ostream &out);
+
+  /// Prints the readable table and the one-line verdict.
+  void
+  print_periodicity_report(const Analysis &analysis, std::ostream &out);
+} // namespace kessel::periodicity
+
+#endif

@@ -1,0 +1,23 @@
+#include <kessel/apps/oned_run.h>
+#include <kessel/oned/simulation.h>
+#include <kessel/oned/svoned_reader.h>
+
+namespace kessel::apps
+{
+  int
+  run_svoned(const std::string &input,
+             const std::string &output_directory,
+             const double       until_periodic_tolerance,
+             const unsigned int maximum_cycles,
+             std::ostream      &log)
+  {
+    const auto       model = oned::read_svoned(input);
+    oned::RunOptions options;
+    options.until_periodic_tolerance = until_periodic_tolerance;
+    options.maximum_cycles           = maximum_cycles;
+    options.output_directory =
+      output_directory.empty() ? "." : output_directory;
+    oned::run(model, options, log);
+    return 0;
+  }
+} // namespace kessel::apps

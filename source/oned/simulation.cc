@@ -1,0 +1,215 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/base/atomic_file.h>
+#include <kessel/lumped/generalized_alpha.h>
+#include <kessel/oned/simulation.h>
+#include <kessel/oned/system.h>
+#include <kessel/periodicity/monitor.h>
+#include <kessel/periodicity/report.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+namespace kessel::oned
+{
+  namespace
+  {
+    void
+    write_outlet_history(const std::string                      &filename,
+                         const System                           &system,
+                         const std::vector<double>              &times,
+                         const std::vector<std::vector<double>> &values)
+    {
+      base::AtomicFile file(filename);
+      auto            &out = file.stream();
+      out << "time";
+      for (const auto &o : system.outlets())
+        out << ",Q_" << o.name << ",p_" << o.name;
+      out << '\n';
+      out << std::setprecision(12);
+      for (std::size_t i = 0; i < times.size(); ++i)
+        {
+          out << times[i];
+          for (const double v : values[i])
+            out << ',' << v;
+          out << '\n';
+        }
+      file.commit();
+    }
+
+    void
+    write_dat_files(const std::string                         &directory,
+                    const System                              &system,
+                    const std::vector<dealii::Vector<double>> &saved)
+    {
+      const auto &model = system.model();
+      for (unsigned int s = 0; s < model.segments.size(); ++s)
+        for (const std::string quantity : {"flow", "area", "pressure"})
+          {
+            base::AtomicFile file(directory + "/" + model.name +
+                                  model.segments[s].name + "_" + quantity +
+                                  ".dat");
+            auto            &out = file.stream();
+            out << std::setprecision(12);
+            for (unsigned int k = 0; k < system.n_nodes(s); ++k)
+              {
+                for (const auto &y : saved)
+                  out << (quantity == "flow" ? y[system.index(s, k, 1)] :
+                          quantity == "area" ? y[system.index(s, k, 0)] :
+                                               system.pressure(y, s, k))
+                      << ' ';
+                out << '\n';
+              }
+            file.commit();
+          }
+    }
+  } // namespace
+
+
+
+  RunSummary
+  run(const Model &model, const RunOptions &options, std::ostream &log)
+  {
+    for (const auto &w : model.warnings)
+      log << "Warning: " << w << '\n';
+    System        system(model);
+    lumped::State state = system.initial_state();
+    const double  dt    = model.options.time_step;
+
+    // Newton stops when the update of every unknown is below 1e-12 of it
+    // (or stalls there at round-off), or the residual below a tenth of
+    // SOLVEROPTIONS' tolerance: simplified Newton converges linearly, so a
+    // residual at the tolerance would leave the pressures of stiff walls
+    // far less accurate than svOneDSolver's fully converged steps.
+    lumped::GeneralizedAlpha integrator(
+      system, dt, options.rho_infinity, 0.1 * model.options.tolerance, 50);
+    integrator.set_increment_tolerance(1e-12);
+
+    // The cardiac period: that of the inlet table.
+    const auto  &table = model.tables.at(model.options.inlet_table);
+    const double period =
+      table.size() > 1 ? table.back().first - table.front().first : 0.;
+    const bool   until_periodic  = options.until_periodic_tolerance > 0.;
+    unsigned int steps_per_cycle = 0;
+    std::unique_ptr<periodicity::Monitor> monitor;
+    if (until_periodic)
+      {
+        AssertThrow(period > 0.,
+                    dealii::ExcMessage("Running until periodic needs a "
+                                       "periodic inlet table."));
+        steps_per_cycle = static_cast<unsigned int>(std::lround(period / dt));
+        AssertThrow(std::abs(steps_per_cycle * dt - period) < 1e-6 * period,
+                    dealii::ExcMessage(
+                      "Running until periodic needs a time step that divides "
+                      "the cardiac period " +
+                      std::to_string(period) + " s."));
+        std::vector<periodicity::Monitor::Outlet> outlets;
+        for (const auto &o : system.outlets())
+          if (const auto *rcr =
+                dynamic_cast<const coupling::RCROutlet *>(o.model.get()))
+            outlets.push_back({o.name, rcr->parameters});
+        monitor = std::make_unique<periodicity::Monitor>(
+          outlets, period, options.until_periodic_tolerance);
+      }
+    const unsigned int n_steps = until_periodic ?
+                                   options.maximum_cycles * steps_per_cycle :
+                                   model.options.max_steps;
+
+    std::filesystem::create_directories(options.output_directory);
+    std::vector<double>                 times;
+    std::vector<std::vector<double>>    outlet_values;
+    std::vector<dealii::Vector<double>> saved;
+    auto                                record = [&](const double t) {
+      times.push_back(t);
+      std::vector<double> v, q, p;
+      for (const auto &o : system.outlets())
+        {
+          const unsigned int N = system.n_nodes(o.segment) - 1;
+          q.push_back(state.y[system.index(o.segment, N, 1)]);
+          p.push_back(system.pressure(state.y, o.segment, N));
+          v.push_back(q.back());
+          v.push_back(p.back());
+        }
+      outlet_values.push_back(v);
+      if (monitor)
+        {
+          std::vector<double> qr, pr;
+          for (std::size_t i = 0; i < system.outlets().size(); ++i)
+            if (dynamic_cast<const coupling::RCROutlet *>(
+                  system.outlets()[i].model.get()))
+              {
+                qr.push_back(q[i]);
+                pr.push_back(p[i]);
+              }
+          monitor->add_sample(t, qr, pr);
+        }
+    };
+
+    RunSummary summary;
+    record(0.);
+    saved.push_back(state.y);
+    const std::string history = options.output_directory + "/outlets.csv";
+    try
+      {
+        for (unsigned int i = 1; i <= n_steps; ++i)
+          {
+            summary.total_newton_iterations +=
+              integrator.step(state, dt * (i - 1));
+            ++summary.n_steps;
+            record(dt * i);
+            if (until_periodic)
+              {
+                if (i % model.options.steps_between_saves == 0)
+                  saved.push_back(state.y);
+                if (i % steps_per_cycle == 0)
+                  {
+                    summary.n_cycles = i / steps_per_cycle;
+                    if (monitor->cycle_completed())
+                      break;
+                    if (i < n_steps)
+                      {
+                        // Keep only the cycle that follows.
+                        saved.clear();
+                        saved.push_back(state.y);
+                      }
+                  }
+              }
+            else if (i % model.options.steps_between_saves == 0)
+              saved.push_back(state.y);
+          }
+      }
+    catch (...)
+      {
+        // Keep what was computed: the outlet history up to the failure.
+        write_outlet_history(history, system, times, outlet_values);
+        log << "wrote outlets.csv up to t = " << times.back() << " s\n";
+        throw;
+      }
+
+    write_outlet_history(history, system, times, outlet_values);
+    write_dat_files(options.output_directory, system, saved);
+    log << "1D model " << model.name << ": " << model.segments.size()
+        << " segments, " << system.n_unknowns() << " unknowns, "
+        << summary.n_steps << " steps of " << dt << " s, " << std::fixed
+        << std::setprecision(2)
+        << static_cast<double>(summary.total_newton_iterations) /
+             std::max(1u, summary.n_steps)
+        << " Newton iterations per step\n"
+        << std::defaultfloat;
+    if (monitor)
+      {
+        summary.periodicity =
+          std::make_unique<periodicity::Analysis>(monitor->analysis());
+        periodicity::print_periodicity_report(*summary.periodicity, log);
+        log << (summary.periodicity->converged ? "Periodic after " :
+                                                 "Not periodic after ")
+            << summary.n_cycles << " cardiac cycles\n";
+        base::AtomicFile file(options.output_directory + "/periodicity.csv");
+        periodicity::write_periodicity_csv(*summary.periodicity, file.stream());
+        file.commit();
+      }
+    return summary;
+  }
+} // namespace kessel::oned
