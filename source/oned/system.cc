@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
 
 namespace kessel::oned
 {
@@ -238,20 +237,10 @@ namespace kessel::oned
         meshes.push_back(std::move(mesh));
       }
 
-    // The inlet: the one segment whose inlet node no other segment ends at.
-    std::set<unsigned int> ending_nodes;
-    for (const auto &s : segments)
-      ending_nodes.insert(s.outlet_node);
-    std::vector<unsigned int> inlets;
-    for (unsigned int s = 0; s < segments.size(); ++s)
-      if (ending_nodes.count(segments[s].inlet_node) == 0)
-        inlets.push_back(s);
-    AssertThrow(inlets.size() == 1,
-                dealii::ExcMessage(
-                  "The 1D model needs exactly one inlet segment (one whose "
-                  "inlet node no segment ends at); it has " +
-                  std::to_string(inlets.size()) + "."));
-    inlet               = inlets[0];
+    // The inlet is the first segment (svOneDSolver's convention; nodes only
+    // place the segments in space, joints give the topology). The checks
+    // below make sure that it is joined to nothing upstream.
+    inlet               = 0;
     const auto &options = model.options;
     const auto  table   = model.tables.find(options.inlet_table);
     AssertThrow(table != model.tables.end(),
