@@ -29,8 +29,9 @@ Usage:
                                  RCR outlet is within TOL (default 0.01) of
                                  its periodic state
   kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N] [--output DIR]
-                                 run an svOneDSolver 1D input: svOneDSolver's
-                                 .dat files and outlets.csv in DIR
+                 [--vtu]         run an svOneDSolver 1D input: svOneDSolver's
+                                 .dat files and outlets.csv (and VTU/PVD for
+                                 ParaView) in DIR
   kessel run FILE.prm            run a Kessel parameter file
   kessel FILE.prm | FILE.json    the same as `kessel run FILE`
   kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] [--output DIR]
@@ -84,6 +85,7 @@ Usage:
         double                   tolerance  = 0.;
         unsigned int             max_cycles = 500;
         std::string              output_directory;
+        bool                     write_vtu = false;
         std::vector<std::string> files;
         for (std::size_t i = 1; i < args.size(); ++i)
           if (args[i] == "--until-periodic")
@@ -97,6 +99,8 @@ Usage:
             max_cycles = std::stoul(args[++i]);
           else if (args[i] == "--output" && i + 1 < args.size())
             output_directory = args[++i];
+          else if (args[i] == "--vtu")
+            write_vtu = true;
           else
             files.push_back(args[i]);
         if (files.empty() || files.size() > 2)
@@ -114,8 +118,12 @@ Usage:
                              "DIR\n";
                 return 2;
               }
-            return kessel::apps::run_svoned(
-              files[0], output_directory, tolerance, max_cycles, std::cout);
+            return kessel::apps::run_svoned(files[0],
+                                            output_directory,
+                                            tolerance,
+                                            max_cycles,
+                                            write_vtu,
+                                            std::cout);
           }
         if (ends_with(files[0], ".prm"))
           {

@@ -9,12 +9,14 @@ namespace kessel::apps
              const std::string &output_directory,
              const double       until_periodic_tolerance,
              const unsigned int maximum_cycles,
+             const bool         write_vtu,
              std::ostream      &log)
   {
     const auto       model = oned::read_svoned(input);
     oned::RunOptions options;
     options.until_periodic_tolerance = until_periodic_tolerance;
     options.maximum_cycles           = maximum_cycles;
+    options.write_vtu                = write_vtu;
     options.output_directory =
       output_directory.empty() ? "." : output_directory;
     oned::run(model, options, log);

@@ -20,15 +20,7 @@ namespace kessel::apps
 {
   namespace
   {
-    std::string
-    number(const double x, const int digits = 10)
-    {
-      if (std::isnan(x))
-        return "";
-      std::ostringstream s;
-      s << std::setprecision(digits) << x;
-      return s.str();
-    }
+    using periodicity::format_number;
 
     const char *usage =
       "usage: kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] "
@@ -129,10 +121,10 @@ namespace kessel::apps
       const auto &t = analysis.outlets.front().last_cycle_times;
       for (std::size_t i = 0; i < t.size(); ++i)
         {
-          out << number(t[i], 12);
+          out << format_number(t[i], 12);
           for (const auto &o : analysis.outlets)
-            out << ',' << number(o.last_cycle_pressure[i], 12) << ','
-                << number(o.last_cycle_periodic_pressure[i], 12);
+            out << ',' << format_number(o.last_cycle_pressure[i], 12) << ','
+                << format_number(o.last_cycle_periodic_pressure[i], 12);
           out << '\n';
         }
       file.commit();

@@ -2,6 +2,7 @@
 
 #include <kessel/base/atomic_file.h>
 #include <kessel/lumped/generalized_alpha.h>
+#include <kessel/oned/field_output.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/system.h>
 #include <kessel/periodicity/monitor.h>
@@ -190,6 +191,24 @@ namespace kessel::oned
 
     write_outlet_history(history, system, times, outlet_values);
     write_dat_files(options.output_directory, system, saved);
+    if (options.write_vtu || model.output_format != "TEXT")
+      {
+        FieldOutput  fields(system);
+        const double save_interval = dt * model.options.steps_between_saves;
+        const double t0 =
+          until_periodic ? (summary.n_cycles - 1) * steps_per_cycle * dt : 0.;
+        std::string name = model.name;
+        while (!name.empty() && name.back() == '_')
+          name.pop_back();
+        if (name.empty())
+          name = "fields";
+        for (std::size_t i = 0; i < saved.size(); ++i)
+          fields.write(options.output_directory,
+                       name,
+                       saved[i],
+                       t0 + i * save_interval);
+        fields.write_pvd(options.output_directory, name);
+      }
     log << "1D model " << model.name << ": " << model.segments.size()
         << " segments, " << system.n_unknowns() << " unknowns, "
         << summary.n_steps << " steps of " << dt << " s, " << std::fixed

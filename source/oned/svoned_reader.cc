@@ -255,7 +255,13 @@ namespace kessel::oned
             model.materials[m.name] = m;
           }
         else if (card == "OUTPUT")
-          continue;
+          {
+            expect(2, 3, "OUTPUT TEXT|VTK|BOTH [0|1]");
+            model.output_format = upper(t[1]);
+            if (model.output_format != "TEXT" && model.output_format != "VTK" &&
+                model.output_format != "BOTH")
+              fail("OUTPUT must be TEXT, VTK or BOTH");
+          }
         else
           fail("unknown card '" + t[0] + "'");
       }

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace kessel::oned
 {
@@ -434,6 +435,14 @@ namespace kessel::oned
 
 
 
+  const dealii::Triangulation<1, 3> &
+  System::triangulation(const unsigned int s) const
+  {
+    return meshes[s]->triangulation;
+  }
+
+
+
   unsigned int
   System::inlet_segment() const
   {
@@ -543,46 +552,36 @@ namespace kessel::oned
             for (unsigned int a = 0; a < 4; ++a)
               dofs[a] = index(s, k + a / 2, a % 2);
             const double z_left = k * mesh.h;
-            if (jacobian == nullptr)
-              {
-                double yl[4], ydl[4], r[4];
-                for (unsigned int a = 0; a < 4; ++a)
-                  {
-                    yl[a]  = y[dofs[a]];
-                    ydl[a] = ydot[dofs[a]];
-                  }
-                element_residual(material,
-                                 element,
-                                 segment,
-                                 z_left,
-                                 stabilization,
-                                 N,
-                                 yl,
-                                 ydl,
-                                 r);
-                for (unsigned int a = 0; a < 4; ++a)
-                  if (!replaced[dofs[a]])
-                    residual[dofs[a]] += r[a];
-              }
-            else
-              {
-                Fad yl[4], ydl[4], r[4];
-                for (unsigned int a = 0; a < 4; ++a)
-                  {
-                    yl[a]  = Fad(8, a, y[dofs[a]]);
-                    ydl[a] = Fad(8, 4 + a, ydot[dofs[a]]);
-                  }
-                element_residual(material,
-                                 element,
-                                 segment,
-                                 z_left,
-                                 stabilization,
-                                 N,
-                                 yl,
-                                 ydl,
-                                 r);
-                for (unsigned int a = 0; a < 4; ++a)
-                  if (!replaced[dofs[a]])
+            // The residual alone in double (simplified Newton's cheap
+            // iterations); with the Jacobian, forward AD with 8 directions:
+            // the local y (0-3) and ydot (4-7).
+            auto evaluate = [&](auto number) {
+              using Number = decltype(number);
+              Number yl[4], ydl[4], r[4];
+              for (unsigned int a = 0; a < 4; ++a)
+                {
+                  yl[a]  = y[dofs[a]];
+                  ydl[a] = ydot[dofs[a]];
+                  if constexpr (std::is_same_v<Number, Fad>)
+                    {
+                      yl[a].diff(a, 8);
+                      ydl[a].diff(4 + a, 8);
+                    }
+                }
+              element_residual(material,
+                               element,
+                               segment,
+                               z_left,
+                               stabilization,
+                               N,
+                               yl,
+                               ydl,
+                               r);
+              for (unsigned int a = 0; a < 4; ++a)
+                {
+                  if (replaced[dofs[a]])
+                    continue;
+                  if constexpr (std::is_same_v<Number, Fad>)
                     {
                       residual[dofs[a]] += r[a].val();
                       for (unsigned int b = 0; b < 4; ++b)
@@ -591,7 +590,14 @@ namespace kessel::oned
                                       coefficient_y * r[a].dx(b) +
                                         coefficient_ydot * r[a].dx(4 + b));
                     }
-              }
+                  else
+                    residual[dofs[a]] += r[a];
+                }
+            };
+            if (jacobian == nullptr)
+              evaluate(0.);
+            else
+              evaluate(Fad(0.));
           }
       }
 

@@ -6,17 +6,20 @@
 
 namespace kessel::periodicity
 {
+  std::string
+  format_number(const double x, const int digits)
+  {
+    if (std::isnan(x))
+      return "";
+    std::ostringstream s;
+    s << std::setprecision(digits) << x;
+    return s.str();
+  }
+
+
+
   namespace
   {
-    std::string
-    number(const double x, const int digits = 10)
-    {
-      if (std::isnan(x))
-        return "";
-      std::ostringstream s;
-      s << std::setprecision(digits) << x;
-      return s.str();
-    }
 
     std::string
     percent(const double x)
@@ -42,16 +45,19 @@ namespace kessel::periodicity
            "cycles_from_rest,converged,tau_s,observed_tau_s\n";
     for (const auto &o : analysis.outlets)
       for (const auto &m : o.cycles)
-        out << o.name << ',' << m.cycle << ',' << number(o.tau_over_T) << ','
-            << number(o.alpha) << ',' << number(m.mean_flow) << ','
-            << number(m.mean_pressure) << ','
-            << number(m.mean_pressure_periodic) << ','
-            << number(m.asymptotic_error) << ',' << number(m.cyclic_error)
-            << ',' << number(m.flow_cyclic_error) << ','
-            << number(m.pointwise_error) << ',' << m.cycles_to_tolerance << ','
-            << o.cycles_from_rest << ',' << (m.converged ? "true" : "false")
-            << ',' << number(o.rcr.time_constant()) << ','
-            << number(o.observed_tau) << '\n';
+        out << o.name << ',' << m.cycle << ',' << format_number(o.tau_over_T)
+            << ',' << format_number(o.alpha) << ','
+            << format_number(m.mean_flow) << ','
+            << format_number(m.mean_pressure) << ','
+            << format_number(m.mean_pressure_periodic) << ','
+            << format_number(m.asymptotic_error) << ','
+            << format_number(m.cyclic_error) << ','
+            << format_number(m.flow_cyclic_error) << ','
+            << format_number(m.pointwise_error) << ',' << m.cycles_to_tolerance
+            << ',' << o.cycles_from_rest << ','
+            << (m.converged ? "true" : "false") << ','
+            << format_number(o.rcr.time_constant()) << ','
+            << format_number(o.observed_tau) << '\n';
   }
 
 
@@ -109,12 +115,13 @@ namespace kessel::periodicity
           }
       }
 
-    out << "model time constant: mean Rd C = " << number(analysis.mean_tau, 4)
-        << " s (tau/T = " << number(analysis.mean_tau / analysis.period, 3)
-        << ", alpha = " << number(analysis.alpha, 3) << ")";
+    out << "model time constant: mean Rd C = "
+        << format_number(analysis.mean_tau, 4) << " s (tau/T = "
+        << format_number(analysis.mean_tau / analysis.period, 3)
+        << ", alpha = " << format_number(analysis.alpha, 3) << ")";
     if (!std::isnan(analysis.observed_tau))
       out << "; observed from the decay of the asymptotic error: "
-          << number(analysis.observed_tau, 3) << " s";
+          << format_number(analysis.observed_tau, 3) << " s";
     out << '\n';
     if (analysis.mean_tau / analysis.period > 1. / std::log(2.))
       out << "note: tau/T > 1/ln 2, so the cyclic error understates the "

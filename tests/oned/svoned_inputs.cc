@@ -23,17 +23,17 @@ main()
   std::sort(files.begin(), files.end());
   for (const auto &f : files)
     {
-      const auto                model = kessel::oned::read_svoned(f);
+      const auto                 model = kessel::oned::read_svoned(f);
       const kessel::oned::System system(model);
       std::cout << std::filesystem::path(f).filename().string() << ": "
-                << model.segments.size() << " segments, "
-                << model.joints.size() << " joints, "
-                << system.outlets().size() << " outlets, "
+                << model.segments.size() << " segments, " << model.joints.size()
+                << " joints, " << system.outlets().size() << " outlets, "
                 << system.n_unknowns() << " unknowns\n";
     }
 
   const std::vector<std::pair<std::string, std::string>> bad = {
-    {"unknown card", "MODEL m\nSEGMNT s 0 1 1 0 1 1 1 0 M NONE 0 0 0 NOBOUND NONE\n"},
+    {"unknown card",
+     "MODEL m\nSEGMNT s 0 1 1 0 1 1 1 0 M NONE 0 0 0 NOBOUND NONE\n"},
     {"short segment", "MODEL m\nSEGMENT s 0 1.0 10 0 1 1.0\n"},
     {"text for a number",
      "MODEL m\nSEGMENT s 0 ten 10 0 1 1 1 0 M NONE 0 0 0 NOBOUND NONE\n"},

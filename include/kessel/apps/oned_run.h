@@ -16,6 +16,7 @@ namespace kessel::apps
              const std::string &output_directory,
              const double       until_periodic_tolerance,
              const unsigned int maximum_cycles,
+             const bool         write_vtu,
              std::ostream      &log);
 } // namespace kessel::apps
 

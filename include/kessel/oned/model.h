@@ -94,7 +94,9 @@ namespace kessel::oned
     std::map<std::string, std::vector<std::pair<double, double>>> tables;
     std::map<std::string, Material>                               materials;
     SolverOptions                                                 options;
-    std::vector<std::string>                                      warnings;
+    /// OUTPUT card: TEXT, VTK or BOTH.
+    std::string              output_format = "TEXT";
+    std::vector<std::string> warnings;
 
     /// Index into segments of the segment with id @p id (throws if none).
     unsigned int

@@ -24,6 +24,8 @@ namespace kessel::oned
      */
     double      rho_infinity     = 0.;
     std::string output_directory = ".";
+    /// Also write VTU files of the saved states and a PVD (for ParaView).
+    bool write_vtu = false;
   };
 
   struct RunSummary
@@ -42,7 +44,9 @@ namespace kessel::oned
    *   the last, periodic cycle);
    * - outlets.csv: time, Q_<segment>, p_<segment> of every outlet at every
    *   step (cm^3/s, dyn/cm^2), the layout of `kessel periodicity`;
-   * - periodicity.csv when running until periodic.
+   * - periodicity.csv when running until periodic;
+   * - with write_vtu (or OUTPUT VTK/BOTH), <MODEL>_NNNNN.vtu for the same
+   *   saved states and <MODEL>.pvd.
    * Progress and the periodicity report go to @p log. A failure (negative
    * area, no Newton convergence) stops the run with a message, after the
    * outlet history so far has been written.

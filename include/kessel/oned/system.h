@@ -93,6 +93,10 @@ namespace kessel::oned
     const Model &
     model() const;
 
+    /// The mesh of segment @p s (placed at its node coordinates).
+    const dealii::Triangulation<1, 3> &
+    triangulation(const unsigned int s) const;
+
     /// The segment with the inlet condition.
     unsigned int
     inlet_segment() const;
