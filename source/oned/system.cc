@@ -2,6 +2,8 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 
+#include <kessel/coupling/lumped_outlet.h>
+#include <kessel/lumped/coronary.h>
 #include <kessel/oned/system.h>
 
 #include <Sacado.hpp>
@@ -169,10 +171,51 @@ namespace kessel::oned
         }
       if (type == "PRESSURE")
         return std::make_unique<coupling::PressureOutlet>(series());
+      if (type == "CORONARY")
+        {
+          // svOneDSolver's table: Ra1, Ra2, Ca, Cc, Rv1, P_v (times < 0),
+          // then the periodic intramyocardial pressure (t, P_im).
+          lumped::CoronaryBC::Parameters p;
+          p.Ra  = value(0, "Ra1 in dyn s/cm^5");
+          p.Ram = value(1, "Ra2 in dyn s/cm^5");
+          p.Ca  = value(2, "Ca in cm^5/dyn");
+          p.Cim = value(3, "Cc in cm^5/dyn");
+          p.Rv  = value(4, "Rv1 in dyn s/cm^5");
+          p.Pv  = value(5, "P_v in dyn/cm^2");
+          std::vector<double> t, v;
+          for (std::size_t i = 6; i < rows.size(); ++i)
+            {
+              t.push_back(rows[i].first);
+              v.push_back(rows[i].second);
+            }
+          AssertThrow(!t.empty(),
+                      dealii::ExcMessage(where + ": the intramyocardial "
+                                                 "pressure rows are missing."));
+          AssertThrow(p.Ra >= 0. && p.Ram >= 0. && p.Rv > 0. && p.Ca > 0. &&
+                        p.Cim > 0.,
+                      dealii::ExcMessage(where + ": Ra1, Ra2 >= 0, Rv1 > 0 and "
+                                                 "Ca, Cc > 0 are required."));
+          p.Pim = t.size() == 1 ? base::TimeSeries(v[0]) :
+                                  base::TimeSeries(t, v, where);
+          // The coronary is the 0D solver's block, driven by the 1D flow.
+          auto               network = std::make_unique<lumped::Network>();
+          const unsigned int c =
+            network->add_connection("outlet of segment " + segment.name);
+          auto &source =
+            dynamic_cast<coupling::CoupledFlow &>(network->add_block(
+              std::make_unique<coupling::CoupledFlow>("flow"), {}, {c}));
+          network->add_block(
+            std::make_unique<lumped::CoronaryBC>(segment.name, p), {c}, {});
+          network->finalize();
+          return std::make_unique<coupling::LumpedOutlet>(std::move(network),
+                                                          source,
+                                                          c);
+        }
       AssertThrow(false,
                   dealii::ExcMessage(where + ": the outlet condition '" + type +
                                      "' is not supported (Kessel's 1D solver "
-                                     "knows RESISTANCE, RCR, PRESSURE)."));
+                                     "knows RESISTANCE, RCR, PRESSURE, "
+                                     "CORONARY)."));
       return nullptr;
     }
   } // namespace
@@ -324,8 +367,8 @@ namespace kessel::oned
       {
         const unsigned int N = n_nodes(o.segment) - 1;
         entries.add(index(o.segment, N, 1), index(o.segment, N, 0));
-        if (o.model->dpressure_dflow(0.) != 0. ||
-            dynamic_cast<coupling::RCROutlet *>(o.model.get()) != nullptr)
+        // A prescribed pressure does not depend on the flow.
+        if (dynamic_cast<coupling::PressureOutlet *>(o.model.get()) == nullptr)
           entries.add(index(o.segment, N, 1), index(o.segment, N, 1));
       }
     for (const auto &j : model.joints)
@@ -350,6 +393,11 @@ namespace kessel::oned
           {
             entries.add(ends[e].second, ends[e].first);
             entries.add(ends[e].second, ends[0].first);
+            if (model.total_pressure_junctions)
+              {
+                entries.add(ends[e].second, ends[e].second);
+                entries.add(ends[e].second, ends[0].second);
+              }
           }
       }
     pattern.copy_from(entries);
@@ -666,18 +714,42 @@ namespace kessel::oned
             residual[mass_row] += sign * end_value(y, index(s, k, 1));
             add_jacobian(mass_row, index(s, k, 1), sign);
           }
-        double       dP0;
-        const double P0 = pressure_end(s0, k0, dP0);
+        // Static pressure, or with total_pressure_junctions the total
+        // pressure P + rho Q^2 / (2 S^2), with its derivatives.
+        auto junction_pressure = [&](const unsigned int s,
+                                     const unsigned int k,
+                                     double            &dS,
+                                     double            &dQ) {
+          double P = pressure_end(s, k, dS);
+          dQ       = 0.;
+          if (network.total_pressure_junctions)
+            {
+              const double rho = meshes[s]->material->density;
+              const double S   = end_value(y, index(s, k, 0));
+              const double Q   = end_value(y, index(s, k, 1));
+              P += 0.5 * rho * Q * Q / (S * S);
+              dS -= rho * Q * Q / (S * S * S);
+              dQ = rho * Q / (S * S);
+            }
+          return P;
+        };
+        double       dS0, dQ0;
+        const double P0 = junction_pressure(s0, k0, dS0, dQ0);
         for (std::size_t e = 1; e < ends.size(); ++e)
           {
             const auto [s, k, sign] = ends[e];
             (void)sign;
             const unsigned int row = index(s, k, 1);
-            double             dP;
-            const double       P = pressure_end(s, k, dP);
+            double             dS, dQ;
+            const double       P = junction_pressure(s, k, dS, dQ);
             residual[row]        = (P - P0) / pressure_scale;
-            add_jacobian(row, index(s, k, 0), dP / pressure_scale);
-            add_jacobian(row, index(s0, k0, 0), -dP0 / pressure_scale);
+            add_jacobian(row, index(s, k, 0), dS / pressure_scale);
+            add_jacobian(row, index(s0, k0, 0), -dS0 / pressure_scale);
+            if (network.total_pressure_junctions)
+              {
+                add_jacobian(row, index(s, k, 1), dQ / pressure_scale);
+                add_jacobian(row, index(s0, k0, 1), -dQ0 / pressure_scale);
+              }
           }
       }
   }

@@ -40,7 +40,8 @@ main()
     n_elements += s.n_elements;
   const std::string vtu = contents("fields/results_bifurcation_R_00001.vtu");
   std::smatch       m;
-  std::regex_search(vtu, m,
+  std::regex_search(vtu,
+                    m,
                     std::regex("NumberOfPoints=\"([0-9]+)\" "
                                "NumberOfCells=\"([0-9]+)\""));
   std::cout << "cells = elements of all segments: "
@@ -61,8 +62,8 @@ main()
     std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), dataset),
                   std::sregex_iterator());
   std::cout << "PVD lists the 3 saved states (t = 0, 10 dt, 20 dt): "
-            << (n_sets == 3 && pvd.find("timestep=\"0.02174\"") !=
-                                 std::string::npos ?
+            << (n_sets == 3 &&
+                    pvd.find("timestep=\"0.02174\"") != std::string::npos ?
                   "yes" :
                   "no")
             << '\n';

@@ -95,7 +95,12 @@ namespace kessel::oned
     std::map<std::string, Material>                               materials;
     SolverOptions                                                 options;
     /// OUTPUT card: TEXT, VTK or BOTH.
-    std::string              output_format = "TEXT";
+    std::string output_format = "TEXT";
+    /**
+     * Junctions: equal total pressure P + rho Q^2/(2 S^2) instead of equal
+     * static pressure (svOneDSolver's choice, the default).
+     */
+    bool                     total_pressure_junctions = false;
     std::vector<std::string> warnings;
 
     /// Index into segments of the segment with id @p id (throws if none).
