@@ -103,7 +103,7 @@ namespace kessel::lumped
     y_af.add(alpha_f * dt, state.ydot);
 
     const double time_af = time + alpha_f * dt;
-    const State  old_state{state.y, state.ydot};
+    old_state            = state;
     system.begin_step({time, dt, alpha_m, alpha_f, gamma, &old_state});
     const double c_y    = alpha_f * gamma * dt;
     const double c_ydot = alpha_m;

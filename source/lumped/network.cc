@@ -242,27 +242,4 @@ namespace kessel::lumped
     for (auto &block : block_list)
       block->set_steady(steady);
   }
-
-
-
-  std::vector<std::string>
-  Network::unknown_names() const
-  {
-    std::vector<std::string> names(n_dofs);
-    for (unsigned int c = 0; c < connection_names.size(); ++c)
-      {
-        names[2 * c]     = "pressure at the " + connection_names[c];
-        names[2 * c + 1] = "flow at the " + connection_names[c];
-      }
-    for (const auto &block : block_list)
-      {
-        const auto         internal = block->internal_variable_names();
-        const unsigned int offset =
-          block->variables.size() - block->n_internal_variables();
-        for (unsigned int i = 0; i < internal.size(); ++i)
-          names[block->variables[offset + i]] =
-            internal[i] + " of " + block->name();
-      }
-    return names;
-  }
 } // namespace kessel::lumped

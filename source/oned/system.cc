@@ -520,14 +520,12 @@ namespace kessel::oned
   void
   System::begin_step(const lumped::StepInfo &info)
   {
-    step           = info;
-    step_start     = *info.old_state;
-    step.old_state = &step_start;
+    step = info;
     for (auto &o : outlet_list)
       o.model->begin_step(
         info.time,
         info.dt,
-        step_start.y[index(o.segment, n_nodes(o.segment) - 1, 1)]);
+        step.old_state->y[index(o.segment, n_nodes(o.segment) - 1, 1)]);
   }
 
 

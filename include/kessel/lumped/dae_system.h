@@ -21,7 +21,7 @@ namespace kessel::lumped
     /// t_n and the step size dt in s.
     double time = 0., dt = 0.;
     double alpha_m = 1., alpha_f = 1., gamma = 1.;
-    /// The state at t_n.
+    /// The state at t_n; valid until the step ends.
     const State *old_state = nullptr;
   };
 

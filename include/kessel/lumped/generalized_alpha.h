@@ -91,6 +91,8 @@ namespace kessel::lumped
     unsigned int                 factorization_count = 0;
     base::SparseDirectKLU        direct_solver;
     dealii::Vector<double>       y_af, ydot_am, residual;
+    /// The state at t_n of the step being taken (StepInfo points to it).
+    State old_state;
   };
 } // namespace kessel::lumped
 

@@ -90,9 +90,6 @@ namespace kessel::lumped
     void
     set_steady(const bool steady);
 
-    /// Names of all unknowns, e.g. "pressure:branch0_seg0:BC0_outlet".
-    std::vector<std::string>
-    unknown_names() const;
 
   private:
     std::vector<std::string>            connection_names;

@@ -127,7 +127,6 @@ namespace kessel::oned
     dealii::SparsityPattern        pattern;
     dealii::DynamicSparsityPattern entries;
     lumped::StepInfo               step;
-    lumped::State                  step_start;
 
     /// The viscous loss coefficient N of segment @p s (material, or the
     /// STENOSIS model at the current state).
