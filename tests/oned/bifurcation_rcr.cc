@@ -5,6 +5,7 @@
 // by < 1e-4), so the remaining ~1 % is svOneDSolver's first-order backward
 // Euler error at dt = 1.087 ms (its explicit RCR convolution included).
 
+#include <kessel/oned/dat_file.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/svoned_reader.h>
 
@@ -23,16 +24,8 @@ namespace
   std::vector<double>
   window(const std::string &file, const bool last_node)
   {
-    std::ifstream            in(file);
-    std::vector<std::string> lines;
-    std::string              line;
-    while (std::getline(in, line))
-      lines.push_back(line);
-    std::istringstream  row(last_node ? lines.back() : lines.front());
-    std::vector<double> all;
-    double              x;
-    while (row >> x)
-      all.push_back(x);
+    const auto  rows = kessel::oned::read_dat_file(file);
+    const auto &all  = last_node ? rows.back() : rows.front();
     return std::vector<double>(all.begin() + 101, all.begin() + 201);
   }
 

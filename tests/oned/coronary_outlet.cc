@@ -4,6 +4,7 @@
 // coupling::LumpedOutlet, must settle at P_out = Q (Ra1 + Ra2 + Rv1) + P_v
 // and P_in = P_out + Q 8 pi mu L / A^2.
 
+#include <kessel/oned/dat_file.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/svoned_reader.h>
 
@@ -15,19 +16,12 @@
 
 namespace
 {
+  /// The last saved value at the inlet or outlet node of a .dat file.
   double
   last(const std::string &file, const bool outlet)
   {
-    std::ifstream            in(file);
-    std::vector<std::string> lines;
-    std::string              line;
-    while (std::getline(in, line))
-      lines.push_back(line);
-    std::istringstream row(outlet ? lines.back() : lines.front());
-    double             x = 0., value = 0.;
-    while (row >> x)
-      value = x;
-    return value;
+    const auto rows = kessel::oned::read_dat_file(file);
+    return (outlet ? rows.back() : rows.front()).back();
   }
 } // namespace
 

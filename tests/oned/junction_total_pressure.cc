@@ -3,6 +3,7 @@
 // pressure jumps by the difference of the dynamic pressures; with the default
 // (static pressure) it does not jump.
 
+#include <kessel/oned/dat_file.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/svoned_reader.h>
 
@@ -14,19 +15,12 @@
 
 namespace
 {
+  /// The last saved value at the inlet or outlet node of a .dat file.
   double
   last(const std::string &file, const bool outlet)
   {
-    std::ifstream            in(file);
-    std::vector<std::string> lines;
-    std::string              line;
-    while (std::getline(in, line))
-      lines.push_back(line);
-    std::istringstream row(outlet ? lines.back() : lines.front());
-    double             x = 0., value = 0.;
-    while (row >> x)
-      value = x;
-    return value;
+    const auto rows = kessel::oned::read_dat_file(file);
+    return (outlet ? rows.back() : rows.front()).back();
   }
 } // namespace
 

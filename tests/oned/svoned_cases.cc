@@ -5,6 +5,7 @@
 // svOneDSolver-format .dat files Kessel writes (a line per node, a column
 // per saved state; "in" = first node, "out" = last node, last saved state).
 
+#include <kessel/oned/dat_file.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/svoned_reader.h>
 
@@ -25,19 +26,12 @@ namespace
     double       reference, tolerance;
   };
 
+  /// The last saved value at the inlet or outlet node of a .dat file.
   double
   last_value(const std::string &file, const bool outlet)
   {
-    std::ifstream            in(file);
-    std::string              line, last_line, first_line;
-    std::vector<std::string> lines;
-    while (std::getline(in, line))
-      lines.push_back(line);
-    std::istringstream row(outlet ? lines.back() : lines.front());
-    double             x = 0., value = 0.;
-    while (row >> x)
-      value = x;
-    return value;
+    const auto rows = kessel::oned::read_dat_file(file);
+    return (outlet ? rows.back() : rows.front()).back();
   }
 } // namespace
 

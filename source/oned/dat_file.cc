@@ -1,0 +1,34 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/oned/dat_file.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace kessel::oned
+{
+  std::vector<std::vector<double>>
+  read_dat_file(const std::string &filename)
+  {
+    std::ifstream in(filename);
+    AssertThrow(in,
+                dealii::ExcMessage("Cannot open the 1D result file '" +
+                                   filename + "'."));
+    std::vector<std::vector<double>> rows;
+    std::string                      line;
+    while (std::getline(in, line))
+      {
+        std::istringstream  row(line);
+        std::vector<double> values;
+        double              x;
+        while (row >> x)
+          values.push_back(x);
+        if (!values.empty())
+          rows.push_back(values);
+      }
+    AssertThrow(!rows.empty(),
+                dealii::ExcMessage("The 1D result file '" + filename +
+                                   "' is empty."));
+    return rows;
+  }
+} // namespace kessel::oned
