@@ -12,6 +12,10 @@ endif()
 project(kessel VERSION 0.1.0 LANGUAGES CXX)
 
 find_package(nlohmann_json 3 REQUIRED)
+# VTK for SimVascular/VMTK files (Debian's libvtk9-dev; without components
+# find_package fails on Qt, see ../shared/PLATFORM.md).
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML
+             FiltersGeometry)
 # SuiteSparse's KLU (installed with deal.II's SuiteSparse dependency).
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
@@ -33,7 +37,8 @@ deal_ii_setup_target(kessel)
 target_include_directories(kessel PRIVATE ${KLU_INCLUDE_DIR})
 # Where `kessel periodicity --plot` finds contrib/plot_periodicity.py.
 target_compile_definitions(kessel PRIVATE KESSEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(kessel nlohmann_json::nlohmann_json ${KLU_LIBRARY})
+target_link_libraries(kessel nlohmann_json::nlohmann_json ${KLU_LIBRARY}
+                      ${VTK_LIBRARIES})
 
 # The executable is called `kessel`; its CMake target needs another name
 # because the library target already is `kessel`.

@@ -1,0 +1,64 @@
+#ifndef KESSEL_NETWORK_CENTERLINE_H
+#define KESSEL_NETWORK_CENTERLINE_H
+
+#include <deal.II/base/point.h>
+#include <deal.II/base/tensor.h>
+
+#include <string>
+#include <vector>
+
+namespace kessel::network
+{
+  /**
+   * One branch of a vessel centreline: its points in flow order with arc
+   * length from the branch start (cm), the section area (cm^2), the
+   * maximum inscribed sphere radius (cm) and the unit tangent.
+   */
+  struct Branch
+  {
+    int                           id = 0;
+    std::vector<dealii::Point<3>> points;
+    std::vector<double>           arc_length;
+    /// Distance from the model inlet along the centreline (cm), and VMTK's
+    /// Path array (empty if the file has none; SimVascular's branch-split
+    /// centrelines restart it at every branch).
+    std::vector<double>               distance_from_inlet, path;
+    std::vector<double>               area;
+    std::vector<double>               radius;
+    std::vector<dealii::Tensor<1, 3>> tangent;
+    /// Index of the upstream branch (-1 for the inlet branch) and of the
+    /// downstream ones.
+    int              parent = -1;
+    std::vector<int> children;
+
+    double
+    length() const;
+  };
+
+  /**
+   * A VMTK / SimVascular centreline (a .vtp with point arrays BranchId,
+   * BifurcationId, CenterlineId or the polylines, Path,
+   * CenterlineSectionArea, MaximumInscribedSphereRadius) split into its
+   * branches with their topology. Bifurcation regions (BranchId -1) join a
+   * parent branch to its children.
+   */
+  struct Centerline
+  {
+    std::vector<Branch> branches;
+
+    /// The branch without a parent.
+    unsigned int
+    inlet_branch() const;
+
+    /// Branches without children.
+    std::vector<unsigned int>
+    outlet_branches() const;
+  };
+
+  /// Reads @p filename (VTK XML PolyData); throws with a message naming the
+  /// missing array if it is not a centreline.
+  Centerline
+  read_centerline(const std::string &filename);
+} // namespace kessel::network
+
+#endif

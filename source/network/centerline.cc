@@ -1,0 +1,200 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/network/centerline.h>
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace kessel::network
+{
+  double
+  Branch::length() const
+  {
+    return arc_length.empty() ? 0. : arc_length.back();
+  }
+
+
+
+  unsigned int
+  Centerline::inlet_branch() const
+  {
+    for (unsigned int b = 0; b < branches.size(); ++b)
+      if (branches[b].parent < 0)
+        return b;
+    AssertThrow(false,
+                dealii::ExcMessage("The centreline has no inlet branch."));
+    return 0;
+  }
+
+
+
+  std::vector<unsigned int>
+  Centerline::outlet_branches() const
+  {
+    std::vector<unsigned int> outlets;
+    for (unsigned int b = 0; b < branches.size(); ++b)
+      if (branches[b].children.empty())
+        outlets.push_back(b);
+    return outlets;
+  }
+
+
+
+  Centerline
+  read_centerline(const std::string &filename)
+  {
+    AssertThrow(std::filesystem::exists(filename),
+                dealii::ExcMessage("The centreline file '" + filename +
+                                   "' does not exist."));
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(filename.c_str());
+    reader->Update();
+    vtkPolyData *data = reader->GetOutput();
+    AssertThrow(data != nullptr && data->GetNumberOfPoints() > 1,
+                dealii::ExcMessage(filename +
+                                   " holds no points: is it a VTK XML "
+                                   "PolyData (.vtp) centreline?"));
+    vtkPointData *point_data = data->GetPointData();
+    auto          array      = [&](const char *name, const bool required) {
+      vtkDataArray *a = point_data->GetArray(name);
+      AssertThrow(a != nullptr || !required,
+                  dealii::ExcMessage(
+                    filename + " has no point array '" + name +
+                    "': a VMTK/SimVascular centreline (with branches split, "
+                                  "e.g. by vmtkbranchextractor) is needed."));
+      return a;
+    };
+    vtkDataArray *branch_id = array("BranchId", true);
+    vtkDataArray *area      = array("CenterlineSectionArea", false);
+    vtkDataArray *radius    = array("MaximumInscribedSphereRadius", false);
+    AssertThrow(area != nullptr || radius != nullptr,
+                dealii::ExcMessage(filename +
+                                   " has neither CenterlineSectionArea nor "
+                                   "MaximumInscribedSphereRadius."));
+
+    // The centreline as a graph (SimVascular stores 2-point line cells,
+    // VMTK polylines; both are consecutive point pairs), traversed from the
+    // inlet: the end point with the smallest Path (arc length from the
+    // inlet), or the first end point without Path.
+    const vtkIdType                     n_points = data->GetNumberOfPoints();
+    std::vector<std::vector<vtkIdType>> neighbours(n_points);
+    vtkCellArray                       *lines = data->GetLines();
+    AssertThrow(lines != nullptr && lines->GetNumberOfCells() > 0,
+                dealii::ExcMessage(filename + " has no lines."));
+    vtkNew<vtkIdList> ids;
+    lines->InitTraversal();
+    while (lines->GetNextCell(ids))
+      for (vtkIdType i = 0; i + 1 < ids->GetNumberOfIds(); ++i)
+        {
+          neighbours[ids->GetId(i)].push_back(ids->GetId(i + 1));
+          neighbours[ids->GetId(i + 1)].push_back(ids->GetId(i));
+        }
+    vtkDataArray *path  = array("Path", false);
+    vtkIdType     inlet = -1;
+    for (vtkIdType p = 0; p < n_points; ++p)
+      if (neighbours[p].size() == 1 &&
+          (inlet < 0 ||
+           (path != nullptr && path->GetTuple1(p) < path->GetTuple1(inlet))))
+        inlet = p;
+    AssertThrow(inlet >= 0,
+                dealii::ExcMessage(filename + ": the centreline has no end "
+                                              "point (is it closed?)."));
+
+    // Breadth-first from the inlet: distance along the tree, and for every
+    // point the last branch upstream of it (links parent -> child branch).
+    std::vector<double>    distance(n_points, -1.);
+    std::vector<int>       upstream(n_points, -1);
+    std::vector<vtkIdType> queue{inlet};
+    std::map<int, std::vector<std::pair<double, vtkIdType>>> branch_points;
+    std::set<std::pair<int, int>>                            links;
+    auto point = [&](const vtkIdType p) {
+      double x[3];
+      data->GetPoint(p, x);
+      return dealii::Point<3>(x[0], x[1], x[2]);
+    };
+    distance[inlet] = 0.;
+    for (std::size_t q = 0; q < queue.size(); ++q)
+      {
+        const vtkIdType p = queue[q];
+        const int       b = static_cast<int>(branch_id->GetTuple1(p));
+        if (b >= 0)
+          {
+            branch_points[b].emplace_back(distance[p], p);
+            if (upstream[p] >= 0 && upstream[p] != b)
+              links.insert({upstream[p], b});
+          }
+        const int passed_on = b >= 0 ? b : upstream[p];
+        for (const vtkIdType n : neighbours[p])
+          if (distance[n] < 0.)
+            {
+              distance[n] = distance[p] + point(p).distance(point(n));
+              upstream[n] = passed_on;
+              queue.push_back(n);
+            }
+      }
+    AssertThrow(!branch_points.empty(),
+                dealii::ExcMessage(filename +
+                                   ": every point has BranchId -1."));
+    for (auto &[b, points] : branch_points)
+      std::sort(points.begin(), points.end());
+
+    Centerline         centerline;
+    std::map<int, int> index_of;
+    for (const auto &[id, points] : branch_points)
+      {
+        Branch branch;
+        branch.id = id;
+        double s  = 0.;
+        for (std::size_t k = 0; k < points.size(); ++k)
+          {
+            const vtkIdType        id_k = points[k].second;
+            const dealii::Point<3> p    = point(id_k);
+            if (k > 0)
+              s += p.distance(branch.points.back());
+            branch.points.push_back(p);
+            branch.arc_length.push_back(s);
+            branch.distance_from_inlet.push_back(points[k].first);
+            if (path != nullptr)
+              branch.path.push_back(path->GetTuple1(id_k));
+            const double r = radius != nullptr ? radius->GetTuple1(id_k) : 0.;
+            branch.radius.push_back(r);
+            branch.area.push_back(area != nullptr ? area->GetTuple1(id_k) :
+                                                    M_PI * r * r);
+          }
+        // Tangents by central differences.
+        const std::size_t n = branch.points.size();
+        for (std::size_t k = 0; k < n; ++k)
+          {
+            const auto           a = branch.points[k > 0 ? k - 1 : 0];
+            const auto           b = branch.points[k + 1 < n ? k + 1 : n - 1];
+            dealii::Tensor<1, 3> t = b - a;
+            branch.tangent.push_back(t.norm() > 0. ? t / t.norm() : t);
+          }
+        index_of[id] = centerline.branches.size();
+        centerline.branches.push_back(branch);
+      }
+    for (const auto &[parent, child] : links)
+      {
+        auto &c = centerline.branches[index_of[child]];
+        AssertThrow(c.parent < 0 || c.parent == index_of[parent],
+                    dealii::ExcMessage(filename + ": branch " +
+                                       std::to_string(child) +
+                                       " has two upstream branches."));
+        c.parent = index_of[parent];
+        centerline.branches[index_of[parent]].children.push_back(
+          index_of[child]);
+      }
+    return centerline;
+  }
+} // namespace kessel::network
