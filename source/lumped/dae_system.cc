@@ -11,4 +11,28 @@ namespace kessel::lumped
   void
   DAESystem::end_step(const State &, const double)
   {}
+
+
+
+  const dealii::SparsityPattern &
+  DAESystem::sparsity_pattern() const
+  {
+    return matrix_pattern;
+  }
+
+
+
+  const dealii::DynamicSparsityPattern &
+  DAESystem::structure() const
+  {
+    return matrix_structure;
+  }
+
+
+
+  void
+  DAESystem::finalize_structure()
+  {
+    matrix_pattern.copy_from(matrix_structure);
+  }
 } // namespace kessel::lumped

@@ -111,8 +111,7 @@ namespace kessel::lumped
         y[i]    = uniform(random) * (i % 2 == 0 ? 1. : -1.);
         ydot[i] = uniform(random);
       }
-    // (DynamicSparsityPattern cannot be copied, so fill the member.)
-    dealii::DynamicSparsityPattern &dsp = structural_pattern;
+    dealii::DynamicSparsityPattern &dsp = matrix_structure;
     dsp.reinit(n_dofs, n_dofs);
     for (const bool steady : {false, true})
       {
@@ -127,7 +126,7 @@ namespace kessel::lumped
           }
       }
     set_steady(false);
-    pattern.copy_from(dsp);
+    finalize_structure();
   }
 
 
@@ -169,22 +168,6 @@ namespace kessel::lumped
   Network::blocks() const
   {
     return block_list;
-  }
-
-
-
-  const dealii::SparsityPattern &
-  Network::sparsity_pattern() const
-  {
-    return pattern;
-  }
-
-
-
-  const dealii::DynamicSparsityPattern &
-  Network::structure() const
-  {
-    return structural_pattern;
   }
 
 

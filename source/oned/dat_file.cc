@@ -31,4 +31,13 @@ namespace kessel::oned
                                    "' is empty."));
     return rows;
   }
+
+
+
+  double
+  last_saved_value(const std::string &filename, const bool outlet_node)
+  {
+    const auto rows = read_dat_file(filename);
+    return (outlet_node ? rows.back() : rows.front()).back();
+  }
 } // namespace kessel::oned

@@ -352,7 +352,7 @@ namespace kessel::oned
           replaced[index(s, 0, 1)] = true;
       }
 
-    entries.reinit(n_dofs, n_dofs);
+    matrix_structure.reinit(n_dofs, n_dofs);
     for (unsigned int s = 0; s < segments.size(); ++s)
       for (unsigned int k = 0; k + 1 < n_nodes(s); ++k)
         for (unsigned int a = 0; a < 4; ++a)
@@ -360,16 +360,17 @@ namespace kessel::oned
             const unsigned int row = index(s, k + a / 2, a % 2);
             if (!replaced[row])
               for (unsigned int b = 0; b < 4; ++b)
-                entries.add(row, index(s, k + b / 2, b % 2));
+                matrix_structure.add(row, index(s, k + b / 2, b % 2));
           }
-    entries.add(index(inlet, 0, 1), index(inlet, 0, pressure_inlet ? 0 : 1));
+    matrix_structure.add(index(inlet, 0, 1),
+                         index(inlet, 0, pressure_inlet ? 0 : 1));
     for (const auto &o : outlet_list)
       {
         const unsigned int N = n_nodes(o.segment) - 1;
-        entries.add(index(o.segment, N, 1), index(o.segment, N, 0));
+        matrix_structure.add(index(o.segment, N, 1), index(o.segment, N, 0));
         // A prescribed pressure does not depend on the flow.
         if (dynamic_cast<coupling::PressureOutlet *>(o.model.get()) == nullptr)
-          entries.add(index(o.segment, N, 1), index(o.segment, N, 1));
+          matrix_structure.add(index(o.segment, N, 1), index(o.segment, N, 1));
       }
     for (const auto &j : model.joints)
       {
@@ -388,19 +389,19 @@ namespace kessel::oned
             ends.emplace_back(index(i, 0, 0), index(i, 0, 1));
           }
         for (const auto &e : ends)
-          entries.add(ends[0].second, e.second);
+          matrix_structure.add(ends[0].second, e.second);
         for (std::size_t e = 1; e < ends.size(); ++e)
           {
-            entries.add(ends[e].second, ends[e].first);
-            entries.add(ends[e].second, ends[0].first);
+            matrix_structure.add(ends[e].second, ends[e].first);
+            matrix_structure.add(ends[e].second, ends[0].first);
             if (model.total_pressure_junctions)
               {
-                entries.add(ends[e].second, ends[e].second);
-                entries.add(ends[e].second, ends[0].second);
+                matrix_structure.add(ends[e].second, ends[e].second);
+                matrix_structure.add(ends[e].second, ends[0].second);
               }
           }
       }
-    pattern.copy_from(entries);
+    finalize_structure();
   }
 
 
@@ -409,22 +410,6 @@ namespace kessel::oned
   System::n_unknowns() const
   {
     return n_dofs;
-  }
-
-
-
-  const dealii::SparsityPattern &
-  System::sparsity_pattern() const
-  {
-    return pattern;
-  }
-
-
-
-  const dealii::DynamicSparsityPattern &
-  System::structure() const
-  {
-    return entries;
   }
 
 
@@ -689,7 +674,7 @@ namespace kessel::oned
         const double       Q = end_value(y, row);
         residual[row]        = (P - o.model->pressure(Q)) / pressure_scale;
         add_jacobian(row, index(o.segment, N, 0), dP_dS / pressure_scale);
-        if (entries.exists(row, row))
+        if (matrix_structure.exists(row, row))
           add_jacobian(row, row, -o.model->dpressure_dflow(Q) / pressure_scale);
       }
 

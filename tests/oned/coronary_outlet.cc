@@ -14,17 +14,6 @@
 #include <sstream>
 #include <vector>
 
-namespace
-{
-  /// The last saved value at the inlet or outlet node of a .dat file.
-  double
-  last(const std::string &file, const bool outlet)
-  {
-    const auto rows = kessel::oned::read_dat_file(file);
-    return (outlet ? rows.back() : rows.front()).back();
-  }
-} // namespace
-
 int
 main()
 {
@@ -49,8 +38,14 @@ main()
   const double      p_in   = p_out + Q * 8. * M_PI * 0.04 * 10.;
   const std::string prefix = "coronary/" + model.name + "seg0_pressure.dat";
   std::cout << "outlet pressure within 1e-8: "
-            << (std::abs(last(prefix, true) / p_out - 1.) < 1e-8 ? "yes" : "no")
+            << (std::abs(kessel::oned::last_saved_value(prefix, true) / p_out -
+                         1.) < 1e-8 ?
+                  "yes" :
+                  "no")
             << "; inlet pressure within 1e-7: "
-            << (std::abs(last(prefix, false) / p_in - 1.) < 1e-7 ? "yes" : "no")
+            << (std::abs(kessel::oned::last_saved_value(prefix, false) / p_in -
+                         1.) < 1e-7 ?
+                  "yes" :
+                  "no")
             << '\n';
 }

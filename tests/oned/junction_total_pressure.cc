@@ -13,17 +13,6 @@
 #include <sstream>
 #include <vector>
 
-namespace
-{
-  /// The last saved value at the inlet or outlet node of a .dat file.
-  double
-  last(const std::string &file, const bool outlet)
-  {
-    const auto rows = kessel::oned::read_dat_file(file);
-    return (outlet ? rows.back() : rows.front()).back();
-  }
-} // namespace
-
 int
 main()
 {
@@ -38,14 +27,15 @@ main()
       kessel::oned::run(model, options, log);
       const std::string p = options.output_directory + "/" + model.name;
       auto dynamic        = [&](const unsigned int seg, const bool outlet) {
-        const double Q =
-          last(p + "seg" + std::to_string(seg) + "_flow.dat", outlet);
-        const double S =
-          last(p + "seg" + std::to_string(seg) + "_area.dat", outlet);
+        const double Q = kessel::oned::last_saved_value(
+          p + "seg" + std::to_string(seg) + "_flow.dat", outlet);
+        const double S = kessel::oned::last_saved_value(
+          p + "seg" + std::to_string(seg) + "_area.dat", outlet);
         return 0.5 * 1.06 * Q * Q / (S * S);
       };
-      const double jump = last(p + "seg0_pressure.dat", true) -
-                          last(p + "seg1_pressure.dat", false);
+      const double jump =
+        kessel::oned::last_saved_value(p + "seg0_pressure.dat", true) -
+        kessel::oned::last_saved_value(p + "seg1_pressure.dat", false);
       const double expected = total ? dynamic(1, false) - dynamic(0, true) : 0.;
       std::cout << (total ? "total" : "static")
                 << " pressure junction: static pressure jump equals "

@@ -26,13 +26,6 @@ namespace
     double       reference, tolerance;
   };
 
-  /// The last saved value at the inlet or outlet node of a .dat file.
-  double
-  last_value(const std::string &file, const bool outlet)
-  {
-    const auto rows = kessel::oned::read_dat_file(file);
-    return (outlet ? rows.back() : rows.front()).back();
-  }
 } // namespace
 
 int
@@ -93,7 +86,7 @@ main()
           const std::string file = name + "/" + model.name + "seg" +
                                    std::to_string(c.segment) + "_" +
                                    c.quantity + ".dat";
-          const double value = last_value(file, c.outlet);
+          const double value = kessel::oned::last_saved_value(file, c.outlet);
           const double error = std::abs(value - c.reference) / c.reference;
           if (error > c.tolerance)
             {

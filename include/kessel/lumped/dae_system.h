@@ -42,12 +42,17 @@ namespace kessel::lumped
     n_unknowns() const = 0;
 
     /// The pattern of the Newton matrix (deal.II adds the diagonal).
-    virtual const dealii::SparsityPattern &
-    sparsity_pattern() const = 0;
+    const dealii::SparsityPattern &
+    sparsity_pattern() const;
 
-    /// The entries the Newton matrix really has.
-    virtual const dealii::DynamicSparsityPattern &
-    structure() const = 0;
+    /**
+     * The entries the Newton matrix really has. The sparse direct solver
+     * orders by these: stored zeros (such as the diagonal deal.II keeps in
+     * every square pattern) would make it pivot off the diagonal and fill
+     * the factors.
+     */
+    const dealii::DynamicSparsityPattern &
+    structure() const;
 
     /// Called before the Newton iterations of a step.
     virtual void
@@ -70,6 +75,16 @@ namespace kessel::lumped
     /// Called with the converged state at t_{n+1} (outlet models commit).
     virtual void
     end_step(const State &new_state, const double time);
+
+  protected:
+    /// Derived classes fill matrix_structure and then call this.
+    void
+    finalize_structure();
+
+    dealii::DynamicSparsityPattern matrix_structure;
+
+  private:
+    dealii::SparsityPattern matrix_pattern;
   };
 } // namespace kessel::lumped
 

@@ -58,13 +58,7 @@ namespace kessel::lumped
     const std::vector<std::unique_ptr<Block>> &
     blocks() const;
 
-    const dealii::SparsityPattern &
-    sparsity_pattern() const override;
 
-    /// The entries the Newton matrix really has (sparsity_pattern() adds
-    /// the diagonal, as deal.II does for every square pattern).
-    const dealii::DynamicSparsityPattern &
-    structure() const override;
 
     /**
      * Residual R(y, ydot, t) into @p residual (overwritten) and, if
@@ -96,8 +90,6 @@ namespace kessel::lumped
     std::vector<std::unique_ptr<Block>> block_list;
     std::map<std::string, unsigned int> block_by_name;
     unsigned int                        n_dofs = 0;
-    dealii::SparsityPattern             pattern;
-    dealii::DynamicSparsityPattern      structural_pattern;
   };
 } // namespace kessel::lumped
 

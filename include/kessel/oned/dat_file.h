@@ -13,6 +13,10 @@ namespace kessel::oned
    */
   std::vector<std::vector<double>>
   read_dat_file(const std::string &filename);
+
+  /// The last saved value at the first (inlet) or last (outlet) node.
+  double
+  last_saved_value(const std::string &filename, const bool outlet_node);
 } // namespace kessel::oned
 
 #endif

@@ -42,10 +42,6 @@ namespace kessel::oned
 
     unsigned int
     n_unknowns() const override;
-    const dealii::SparsityPattern &
-    sparsity_pattern() const override;
-    const dealii::DynamicSparsityPattern &
-    structure() const override;
     void
     begin_step(const lumped::StepInfo &step) override;
     void
@@ -123,10 +119,8 @@ namespace kessel::oned
     bool                                      pressure_inlet = false;
     std::vector<Outlet>                       outlet_list;
     /// Rows replaced by a condition (momentum rows of end nodes).
-    std::vector<bool>              replaced;
-    dealii::SparsityPattern        pattern;
-    dealii::DynamicSparsityPattern entries;
-    lumped::StepInfo               step;
+    std::vector<bool> replaced;
+    lumped::StepInfo  step;
 
     /// The viscous loss coefficient N of segment @p s (material, or the
     /// STENOSIS model at the current state).
