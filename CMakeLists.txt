@@ -19,6 +19,9 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML
 # SuiteSparse's KLU (installed with deal.II's SuiteSparse dependency).
 find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(KLU_LIBRARY klu REQUIRED)
+# gmsh's C++ API (libgmsh-dev, a deal.II dependency) for tetrahedral meshing.
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+find_library(GMSH_LIBRARY gmsh REQUIRED)
 
 # Version and git revision, printed by `kessel --version`.
 deal_ii_query_git_information(KESSEL)
@@ -34,10 +37,10 @@ add_library(kessel SHARED ${KESSEL_SOURCES})
 target_include_directories(kessel PUBLIC
   ${CMAKE_SOURCE_DIR}/include ${CMAKE_BINARY_DIR}/include)
 deal_ii_setup_target(kessel)
-target_include_directories(kessel PRIVATE ${KLU_INCLUDE_DIR})
+target_include_directories(kessel PRIVATE ${KLU_INCLUDE_DIR} ${GMSH_INCLUDE_DIR})
 # Where `kessel periodicity --plot` finds contrib/plot_periodicity.py.
 target_compile_definitions(kessel PRIVATE KESSEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(kessel nlohmann_json::nlohmann_json ${KLU_LIBRARY}
+target_link_libraries(kessel nlohmann_json::nlohmann_json ${KLU_LIBRARY} ${GMSH_LIBRARY}
                       ${VTK_LIBRARIES})
 
 # The executable is called `kessel`; its CMake target needs another name

@@ -1,14 +1,19 @@
 #include <deal.II/base/exceptions.h>
 
+#include <kessel/base/atomic_file.h>
 #include <kessel/network/centerline.h>
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkDoubleArray.h>
 #include <vtkIdList.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cmath>
@@ -196,5 +201,67 @@ namespace kessel::network
           index_of[child]);
       }
     return centerline;
+  }
+
+
+  void
+  write_centerline(const Centerline &centerline, const std::string &filename)
+  {
+    vtkNew<vtkPoints>      points;
+    vtkNew<vtkCellArray>   lines;
+    vtkNew<vtkIntArray>    branch_id;
+    vtkNew<vtkDoubleArray> area, radius, path, normal;
+    branch_id->SetName("BranchId");
+    area->SetName("CenterlineSectionArea");
+    radius->SetName("MaximumInscribedSphereRadius");
+    path->SetName("Path");
+    normal->SetName("CenterlineSectionNormal");
+    normal->SetNumberOfComponents(3);
+    std::vector<vtkIdType> last(centerline.branches.size(), -1);
+    // Parents before children: branches in breadth-first order.
+    std::vector<unsigned int> order{centerline.inlet_branch()};
+    for (std::size_t i = 0; i < order.size(); ++i)
+      for (const int c : centerline.branches[order[i]].children)
+        order.push_back(c);
+    for (const unsigned int b : order)
+      {
+        const Branch &branch   = centerline.branches[b];
+        vtkIdType     previous = branch.parent >= 0 ? last[branch.parent] : -1;
+        for (std::size_t k = 0; k < branch.points.size(); ++k)
+          {
+            const auto     &p  = branch.points[k];
+            const vtkIdType id = points->InsertNextPoint(p[0], p[1], p[2]);
+            branch_id->InsertNextValue(branch.id);
+            area->InsertNextValue(branch.area[k]);
+            radius->InsertNextValue(branch.radius[k]);
+            path->InsertNextValue(branch.distance_from_inlet[k]);
+            normal->InsertNextTuple3(branch.tangent[k][0],
+                                     branch.tangent[k][1],
+                                     branch.tangent[k][2]);
+            if (previous >= 0)
+              {
+                const vtkIdType line[2] = {previous, id};
+                lines->InsertNextCell(2, line);
+              }
+            previous = id;
+          }
+        last[b] = previous;
+      }
+    vtkNew<vtkPolyData> data;
+    data->SetPoints(points);
+    data->SetLines(lines);
+    for (vtkDataArray *a : {static_cast<vtkDataArray *>(branch_id),
+                            static_cast<vtkDataArray *>(area),
+                            static_cast<vtkDataArray *>(radius),
+                            static_cast<vtkDataArray *>(path),
+                            static_cast<vtkDataArray *>(normal)})
+      data->GetPointData()->AddArray(a);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(data);
+    writer->SetWriteToOutputString(true);
+    writer->Write();
+    base::AtomicFile file(filename);
+    file.stream() << writer->GetOutputString();
+    file.commit();
   }
 } // namespace kessel::network

@@ -59,6 +59,16 @@ namespace kessel::network
   /// missing array if it is not a centreline.
   Centerline
   read_centerline(const std::string &filename);
+
+  /**
+   * Writes @p centerline as a VMTK-style `.vtp` that read_centerline()
+   * reads back (BranchId, CenterlineSectionArea,
+   * MaximumInscribedSphereRadius, Path, CenterlineSectionNormal). A child
+   * branch starts with a copy of its parent's end point, joined to it by a
+   * zero-length line.
+   */
+  void
+  write_centerline(const Centerline &centerline, const std::string &filename);
 } // namespace kessel::network
 
 #endif
