@@ -2,6 +2,7 @@
 #include <deal.II/base/exceptions.h>
 #include <deal.II/base/mpi.h>
 
+#include <kessel/apps/geometry.h>
 #include <kessel/apps/lumped_run.h>
 #include <kessel/apps/oned_run.h>
 #include <kessel/apps/periodicity.h>
@@ -39,6 +40,18 @@ Usage:
                                  periodicity of outlet histories: cycle
                                  means, cyclic and asymptotic errors against
                                  each outlet's RCR limit cycle
+  kessel mesh SURFACE.vtp|cylinder|bifurcation|aorta --output DIR
+                 [--face-names FILE.mdl] [--edge-size H] [--cap-size-factor F]
+                 [--parameters FILE.prm]
+                                 tetrahedral mesh (gmsh) of a faced surface
+                                 or a built-in model: DIR/mesh.vtu,
+                                 mesh-surfaces/, mesh_summary.json
+  kessel network CENTERLINE.vtp|cylinder|bifurcation|aorta --output DIR
+                 [--caps SURFACE.vtp|mesh_summary.json] [--face-names F]
+                 [--parameters FILE.prm]
+                                 1D (svOneDSolver .in) and 0D (svZeroDSolver
+                                 JSON) models of a centreline, outlets named
+                                 after the nearest caps
   kessel --print-parameters      print every parameter with its default
   kessel --help                  this text
   kessel --version               version and git revision
@@ -74,6 +87,12 @@ Usage:
                              dealii::ParameterHandler::OutputStyle::PRM);
         return 0;
       }
+    if (args[0] == "mesh")
+      return kessel::apps::mesh_command(
+        std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
+    if (args[0] == "network")
+      return kessel::apps::network_command(
+        std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
     if (args[0] == "periodicity")
       return kessel::apps::periodicity_command(
         std::vector<std::string>(args.begin() + 1, args.end()), std::cout);

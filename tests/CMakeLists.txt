@@ -14,3 +14,6 @@ endforeach()
 add_test(NAME cli/failed_runs_keep_results
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/failed_runs_keep_results.sh
           $<TARGET_FILE:kessel-bin>)
+add_test(NAME cli/mesh_and_network
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_and_network.sh
+          $<TARGET_FILE:kessel-bin>)

@@ -3,6 +3,9 @@
 #include <kessel/apps/lumped_run.h>
 #include <kessel/apps/run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/network/builtin_models.h>
+#include <kessel/network/mesher.h>
+#include <kessel/network/vessel_network.h>
 
 #include <filesystem>
 
@@ -22,6 +25,11 @@ namespace kessel::apps
                       "Where results are written, relative to the working "
                       "directory; created if missing.");
     LumpedRun::declare_parameters(prm);
+    // Geometry and reduced models (read by `kessel mesh` and `kessel
+    // network --parameters`).
+    network::BuiltinGeometry::declare_parameters(prm);
+    network::MeshingOptions::declare_parameters(prm);
+    network::NetworkParameters::declare_parameters(prm);
   }
 
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numeric>
 #include <sstream>
 
@@ -156,5 +157,39 @@ namespace kessel::base
   TimeSeries::values() const
   {
     return sample_values;
+  }
+
+
+  TimeSeries
+  read_time_series(const std::string &filename)
+  {
+    std::ifstream in(filename);
+    AssertThrow(in,
+                dealii::ExcMessage("Cannot open the table '" + filename +
+                                   "'."));
+    std::vector<double> t, v;
+    std::string         line;
+    for (unsigned int n = 1; std::getline(in, line); ++n)
+      {
+        line = line.substr(0, line.find('#'));
+        std::istringstream words(line);
+        double             a, b;
+        std::string        extra;
+        if (!(words >> a))
+          {
+            AssertThrow(line.find_first_not_of(" \t\r,") == std::string::npos,
+                        dealii::ExcMessage(filename + ", line " +
+                                           std::to_string(n) +
+                                           ": expected 't value'."));
+            continue;
+          }
+        AssertThrow(words >> b && !(words >> extra),
+                    dealii::ExcMessage(filename + ", line " +
+                                       std::to_string(n) +
+                                       ": expected two numbers 't value'."));
+        t.push_back(a);
+        v.push_back(b);
+      }
+    return t.size() == 1 ? TimeSeries(v[0]) : TimeSeries(t, v, filename);
   }
 } // namespace kessel::base

@@ -465,11 +465,7 @@ namespace kessel::network
       }
     catch (...)
       {
-        std::string error;
-        gmsh::logger::getLastError(error);
-        AssertThrow(false,
-                    dealii::ExcMessage("gmsh cannot build the " + model + ": " +
-                                       error));
+        throw_gmsh_error("build the " + model);
       }
     return mass;
   }
@@ -495,11 +491,7 @@ namespace kessel::network
       }
     catch (...)
       {
-        std::string error;
-        gmsh::logger::getLastError(error);
-        AssertThrow(false,
-                    dealii::ExcMessage("gmsh cannot build the " +
-                                       geometry.model + ": " + error));
+        throw_gmsh_error("build the " + geometry.model);
       }
     VolumeMesh mesh =
       mesh_current_gmsh_model(options, caps, "the built-in " + geometry.model);

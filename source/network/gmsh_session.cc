@@ -38,6 +38,17 @@ namespace kessel::network
   }
 
 
+  void
+  throw_gmsh_error(const std::string &what)
+  {
+    std::string error;
+    gmsh::logger::getLastError(error);
+    throw dealii::ExcMessage("gmsh failed to " + what +
+                             (error.empty() ? "." : ": " + error));
+  }
+
+
+
   VolumeMesh
   extract_gmsh_mesh(const std::string &source)
   {
@@ -117,11 +128,7 @@ namespace kessel::network
       }
     catch (...)
       {
-        std::string error;
-        gmsh::logger::getLastError(error);
-        AssertThrow(false,
-                    dealii::ExcMessage("Reading the gmsh mesh of " + source +
-                                       " failed: " + error));
+        throw_gmsh_error("read the mesh of " + source);
       }
     return mesh;
   }

@@ -237,11 +237,7 @@ namespace kessel::network
         }
       catch (...)
         {
-          std::string error;
-          gmsh::logger::getLastError(error);
-          AssertThrow(false,
-                      dealii::ExcMessage("gmsh cannot read " + filename + ": " +
-                                         error));
+          throw_gmsh_error("read " + filename);
         }
       VolumeMesh mesh = extract_gmsh_mesh(filename);
       for (const auto &[id, info] : faces)

@@ -56,17 +56,6 @@ namespace kessel::network
 
   namespace
   {
-    [[noreturn]] void
-    gmsh_failed(const std::string &what)
-    {
-      std::string error;
-      gmsh::logger::getLastError(error);
-      AssertThrow(false,
-                  dealii::ExcMessage("gmsh failed to " + what +
-                                     (error.empty() ? "" : ": " + error)));
-      throw;
-    }
-
     void
     set_sizes(const MeshingOptions &options, const std::vector<int> &caps)
     {
@@ -117,7 +106,7 @@ namespace kessel::network
       }
     catch (...)
       {
-        gmsh_failed("mesh " + source);
+        throw_gmsh_error("mesh " + source);
       }
     VolumeMesh mesh = extract_gmsh_mesh(source);
     check_mesh(mesh, "the mesh of " + source);
@@ -202,7 +191,7 @@ namespace kessel::network
       }
     catch (...)
       {
-        gmsh_failed("build a model from the surface");
+        throw_gmsh_error("build a model from the surface");
       }
     VolumeMesh mesh = mesh_current_gmsh_model(options, caps, "the surface");
     for (unsigned int &id : mesh.boundary_face_id)

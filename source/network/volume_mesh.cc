@@ -222,7 +222,7 @@ namespace kessel::network
     using Key          = std::array<unsigned int, 4>;
     const auto &local  = mesh.vertices_per_cell == 4 ? tet_faces : hex_faces;
     auto        key_of = [](const unsigned int *v, const unsigned int n) {
-      Key key = {{0, 0, 0, 0}};
+      Key                key = {{0, 0, 0, 0}};
       const unsigned int m   = std::min(n, 4u);
       std::copy(v, v + m, key.begin());
       std::sort(key.begin(), key.begin() + m);

@@ -69,6 +69,13 @@ namespace kessel::base
     std::vector<double> sample_times;
     std::vector<double> sample_values;
   };
+  /**
+   * Reads a two-column table `t value` per line (SimVascular's `.flow`
+   * files; '#' starts a comment) into a periodic TimeSeries; throws naming
+   * the file and line for anything else.
+   */
+  TimeSeries
+  read_time_series(const std::string &filename);
 } // namespace kessel::base
 
 #endif

@@ -23,6 +23,11 @@ namespace kessel::network
     operator=(const GmshSession &) = delete;
   };
 
+  /// Throws a dealii::ExcMessage "gmsh failed to <what>: <gmsh's last
+  /// error>" (call it from a catch block around gmsh calls).
+  [[noreturn]] void
+  throw_gmsh_error(const std::string &what);
+
   /**
    * The 3D mesh of the current gmsh model: nodes, tetrahedra (or
    * hexahedra), and the triangles (quads) of every physical surface with

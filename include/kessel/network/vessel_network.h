@@ -1,0 +1,120 @@
+#ifndef KESSEL_NETWORK_VESSEL_NETWORK_H
+#define KESSEL_NETWORK_VESSEL_NETWORK_H
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+
+#include <kessel/network/centerline.h>
+#include <kessel/oned/model.h>
+
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace kessel::network
+{
+  /// An outlet boundary condition of the reduced models (CGS).
+  struct OutletCondition
+  {
+    /// RCR (Rp, C, Rd, Pd), RESISTANCE (R, Pd) or PRESSURE (P).
+    std::string         type;
+    std::vector<double> values;
+  };
+
+  /**
+   * Parses `cap: RCR Rp C Rd Pd; cap: RESISTANCE R Pd; cap: PRESSURE P`
+   * (dyn s/cm^5, cm^5/dyn, dyn/cm^2; a missing Pd is 0).
+   */
+  std::map<std::string, OutletCondition>
+  parse_outlet_conditions(const std::string &text);
+
+  /// How the reduced models are built from a centreline, and their physics
+  /// (CGS).
+  struct NetworkParameters
+  {
+    double max_segment_length = 2.;
+    double max_area_change    = 0.25;
+    double element_size       = 0.1;
+    double density = 1.06, viscosity = 0.04;
+    /// Olufsen wall law Eh/r0 = k1 exp(k2 r0) + k3 (dyn/cm^2, 1/cm).
+    double k1 = 2e7, k2 = -22.5267, k3 = 8.65e5;
+    double reference_pressure = 0.;
+    /// Inflow table (t [s], Q [cm^3/s]) and its sign convention.
+    std::string                            inflow_file;
+    bool                                   inflow_positive_into_model = true;
+    double                                 time_step                  = 1e-3;
+    unsigned int                           cycles                     = 10;
+    unsigned int                           zerod_steps_per_cycle      = 500;
+    std::map<std::string, OutletCondition> outlets;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    /// @p base_directory resolves the inflow file.
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &base_directory);
+  };
+
+  /// A straight-line piece of a centreline branch with constant-taper
+  /// geometry and its 0D elements.
+  struct VesselSegment
+  {
+    std::string  name;
+    unsigned int branch  = 0;
+    double       length  = 0.;
+    double       area_in = 0., area_out = 0.;
+    /// Poiseuille resistance int 8 mu / (pi r^4) ds (dyn s/cm^5),
+    /// compliance int 3 A r / (2 Eh) ds (cm^5/dyn), inductance
+    /// int rho / A ds (g/cm^4).
+    double       resistance = 0., capacitance = 0., inductance = 0.;
+    unsigned int inlet_node = 0, outlet_node = 0;
+    /// The cap this segment ends in (outlet segments only).
+    std::string outlet;
+  };
+
+  /**
+   * The reduced-order vessel network of a centreline: segments split by
+   * length and area change, junctions at the bifurcations, the inlet and
+   * outlets named after the caps nearest to the branch ends.
+   */
+  struct VesselNetwork
+  {
+    std::vector<dealii::Point<3>> nodes;
+    std::vector<VesselSegment>    segments;
+    struct Junction
+    {
+      unsigned int              node = 0;
+      std::vector<unsigned int> inlets, outlets;
+    };
+    std::vector<Junction> junctions;
+    std::string           inlet;
+
+    double
+    total_length() const;
+
+    /// The svOneDSolver-style 1D model (segment 0 at the inlet).
+    oned::Model
+    oned_model(const NetworkParameters &parameters,
+               const std::string       &name) const;
+
+    /// The svZeroDSolver JSON (BloodVessel R, C, L; NORMAL_JUNCTIONs).
+    nlohmann::ordered_json
+    zerod_model(const NetworkParameters &parameters) const;
+  };
+
+  /**
+   * Builds the network of @p centerline; @p caps are the cap names and
+   * centroids (cm). Each outlet branch end takes the nearest cap, the inlet
+   * likewise; a cap used twice or farther than three radii from its branch
+   * end is an error.
+   */
+  VesselNetwork
+  build_vessel_network(
+    const Centerline                                            &centerline,
+    const std::vector<std::pair<std::string, dealii::Point<3>>> &caps,
+    const NetworkParameters                                     &parameters);
+} // namespace kessel::network
+
+#endif

@@ -1,0 +1,247 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/base/parameter_handler.h>
+
+#include <kessel/apps/geometry.h>
+#include <kessel/base/atomic_file.h>
+#include <kessel/base/text_file.h>
+#include <kessel/network/builtin_models.h>
+#include <kessel/network/mesher.h>
+#include <kessel/network/surface.h>
+#include <kessel/network/vessel_network.h>
+#include <kessel/oned/svoned_writer.h>
+
+#include <filesystem>
+#include <iomanip>
+#include <map>
+
+namespace kessel::apps
+{
+  namespace
+  {
+    /// Options `--name value` and positional arguments.
+    struct Arguments
+    {
+      std::vector<std::string>           positional;
+      std::map<std::string, std::string> options;
+    };
+
+    Arguments
+    parse_arguments(const std::vector<std::string> &args,
+                    const std::vector<std::string> &known,
+                    const std::string              &command)
+    {
+      Arguments a;
+      for (std::size_t i = 0; i < args.size(); ++i)
+        if (args[i].rfind("--", 0) == 0)
+          {
+            AssertThrow(std::find(known.begin(), known.end(), args[i]) !=
+                          known.end(),
+                        dealii::ExcMessage("kessel " + command +
+                                           ": unknown option '" + args[i] +
+                                           "'."));
+            AssertThrow(i + 1 < args.size(),
+                        dealii::ExcMessage("kessel " + command + ": " +
+                                           args[i] + " needs a value."));
+            a.options[args[i]] = args[i + 1];
+            ++i;
+          }
+        else
+          a.positional.push_back(args[i]);
+      AssertThrow(a.positional.size() == 1,
+                  dealii::ExcMessage("kessel " + command +
+                                     ": expected one input (see kessel "
+                                     "--help)."));
+      AssertThrow(a.options.count("--output") != 0,
+                  dealii::ExcMessage("kessel " + command +
+                                     ": --output DIR is required."));
+      return a;
+    }
+
+    double
+    number(const Arguments &a, const std::string &option, const double x)
+    {
+      const auto it = a.options.find(option);
+      return it == a.options.end() ?
+               x :
+               dealii::Utilities::string_to_double(it->second);
+    }
+
+    /// The parameter file's subsections for built-in models, meshing and
+    /// reduced models.
+    void
+    read_parameters(const Arguments            &a,
+                    network::BuiltinGeometry   &geometry,
+                    network::MeshingOptions    &meshing,
+                    network::NetworkParameters &reduced)
+    {
+      dealii::ParameterHandler prm;
+      network::BuiltinGeometry::declare_parameters(prm);
+      network::MeshingOptions::declare_parameters(prm);
+      network::NetworkParameters::declare_parameters(prm);
+      std::string directory = ".";
+      if (const auto it = a.options.find("--parameters"); it != a.options.end())
+        {
+          prm.parse_input(it->second, "", true);
+          directory = base::directory_of(it->second);
+        }
+      geometry.parse_parameters(prm);
+      meshing.parse_parameters(prm);
+      reduced.parse_parameters(prm, directory);
+      if (network::is_builtin_model(a.positional[0]))
+        geometry.model = a.positional[0];
+    }
+
+    network::FaceTable
+    face_table(const Arguments &a)
+    {
+      const auto it = a.options.find("--face-names");
+      return it == a.options.end() ? network::FaceTable() :
+                                     network::read_face_table(it->second);
+    }
+  } // namespace
+
+
+
+  int
+  mesh_command(const std::vector<std::string> &arguments, std::ostream &log)
+  {
+    const Arguments            a = parse_arguments(arguments,
+                                        {"--face-names",
+                                                    "--edge-size",
+                                                    "--cap-size-factor",
+                                                    "--parameters",
+                                                    "--output"},
+                                        "mesh");
+    network::BuiltinGeometry   geometry;
+    network::MeshingOptions    meshing;
+    network::NetworkParameters reduced;
+    read_parameters(a, geometry, meshing, reduced);
+    meshing.edge_size = number(a, "--edge-size", meshing.edge_size);
+    meshing.cap_size_factor =
+      number(a, "--cap-size-factor", meshing.cap_size_factor);
+    const std::string output = a.options.at("--output");
+
+    network::VolumeMesh mesh;
+    const std::string  &input = a.positional[0];
+    if (network::is_builtin_model(input))
+      {
+        mesh = network::mesh_builtin(geometry, meshing);
+        std::filesystem::create_directories(output);
+        network::write_centerline(geometry.centerline(),
+                                  output + "/centerline.vtp");
+      }
+    else
+      mesh = network::mesh_surface(network::read_surface(input, face_table(a)),
+                                   meshing);
+    network::write_volume_mesh(mesh, output);
+
+    const auto s = network::compute_statistics(mesh);
+    log << "kessel mesh " << input << ": " << s.cells << " tetrahedra, "
+        << s.nodes << " nodes, volume " << s.volume
+        << " cm^3, quality (mean ratio) " << s.min_quality << " to "
+        << s.max_quality << ", edges " << s.min_edge << " to " << s.max_edge
+        << " cm\n";
+    for (const auto &[id, f] : s.faces)
+      log << "  face " << std::setw(3) << id << "  " << std::left
+          << std::setw(28) << mesh.faces.at(id).name << std::right
+          << (mesh.faces.at(id).type == network::FaceType::cap ? "cap " :
+                                                                 "wall")
+          << "  area " << f.area << " cm^2\n";
+    log << "Written: " << output << "/mesh.vtu, " << output
+        << "/mesh-surfaces/, " << output << "/mesh_summary.json\n";
+    return 0;
+  }
+
+
+
+  int
+  network_command(const std::vector<std::string> &arguments, std::ostream &log)
+  {
+    const Arguments a =
+      parse_arguments(arguments,
+                      {"--caps", "--face-names", "--parameters", "--output"},
+                      "network");
+    network::BuiltinGeometry   geometry;
+    network::MeshingOptions    meshing;
+    network::NetworkParameters reduced;
+    read_parameters(a, geometry, meshing, reduced);
+    const std::string &input = a.positional[0];
+
+    // The centreline, and the caps that name its ends.
+    network::Centerline                                   centerline;
+    std::vector<std::pair<std::string, dealii::Point<3>>> caps;
+    if (network::is_builtin_model(input))
+      {
+        centerline = geometry.centerline();
+        for (const auto &[name, centre, r] : geometry.caps())
+          caps.emplace_back(name, centre);
+      }
+    else
+      {
+        centerline = network::read_centerline(input);
+        AssertThrow(a.options.count("--caps") != 0,
+                    dealii::ExcMessage(
+                      "kessel network: --caps SURFACE.vtp or "
+                      "mesh_summary.json is needed to name the outlets."));
+        const std::string &file = a.options.at("--caps");
+        if (file.size() > 5 && file.substr(file.size() - 5) == ".json")
+          {
+            const auto j =
+              base::parse_json(base::read_text_file(file, "mesh summary"),
+                               file);
+            AssertThrow(j.contains("faces"),
+                        dealii::ExcMessage(file + " has no \"faces\"."));
+            for (const auto &[name, f] : j["faces"].items())
+              if (f.value("type", "") == "cap")
+                caps.emplace_back(name,
+                                  dealii::Point<3>(f.at("centroid")[0],
+                                                   f.at("centroid")[1],
+                                                   f.at("centroid")[2]));
+          }
+        else
+          {
+            const auto surface = network::read_surface(file, face_table(a));
+            for (const auto &[id, g] : surface.face_geometry())
+              if (surface.faces.at(id).type == network::FaceType::cap)
+                caps.emplace_back(surface.faces.at(id).name, g.centroid);
+          }
+      }
+    const network::VesselNetwork net =
+      network::build_vessel_network(centerline, caps, reduced);
+
+    const std::string output = a.options.at("--output");
+    std::filesystem::create_directories(output);
+    oned::write_svoned(net.oned_model(reduced, "model_"), output + "/model.in");
+    {
+      base::AtomicFile json(output + "/model_0d.json");
+      json.stream() << net.zerod_model(reduced).dump(2) << '\n';
+      json.commit();
+    }
+    base::AtomicFile csv(output + "/segments.csv");
+    csv.stream() << "segment,branch,length_cm,area_in_cm2,area_out_cm2,"
+                    "R_dyn_s_per_cm5,C_cm5_per_dyn,L_g_per_cm4,outlet\n";
+    log << "kessel network " << input << ": inlet " << net.inlet << ", "
+        << net.segments.size() << " segments, " << net.junctions.size()
+        << " junctions, total length " << net.total_length() << " cm\n"
+        << "  segment           length [cm]  area in/out [cm^2]     R [CGS]"
+           "      C [CGS]   outlet\n";
+    for (const auto &s : net.segments)
+      {
+        csv.stream() << s.name << ',' << s.branch << ',' << s.length << ','
+                     << s.area_in << ',' << s.area_out << ',' << s.resistance
+                     << ',' << s.capacitance << ',' << s.inductance << ','
+                     << s.outlet << '\n';
+        log << "  " << std::left << std::setw(16) << s.name << std::right
+            << std::fixed << std::setprecision(3) << std::setw(12) << s.length
+            << std::setw(10) << s.area_in << std::setw(10) << s.area_out
+            << std::scientific << std::setprecision(3) << std::setw(12)
+            << s.resistance << std::setw(12) << s.capacitance << "   "
+            << s.outlet << '\n'
+            << std::defaultfloat;
+      }
+    csv.commit();
+    log << "Written: " << output << "/model.in (svOneDSolver), " << output
+        << "/model_0d.json (svZeroDSolver), " << output << "/segments.csv\n";
+    return 0;
+  }
+} // namespace kessel::apps
