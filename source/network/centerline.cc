@@ -1,7 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
-#include <kessel/base/atomic_file.h>
 #include <kessel/network/centerline.h>
+#include <kessel/network/vtk_io.h>
 
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
@@ -12,12 +12,10 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <set>
 
@@ -59,13 +57,8 @@ namespace kessel::network
   Centerline
   read_centerline(const std::string &filename)
   {
-    AssertThrow(std::filesystem::exists(filename),
-                dealii::ExcMessage("The centreline file '" + filename +
-                                   "' does not exist."));
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(filename.c_str());
-    reader->Update();
-    vtkPolyData *data = reader->GetOutput();
+    const vtkSmartPointer<vtkPolyData> data =
+      read_polydata(filename, "centreline file");
     AssertThrow(data != nullptr && data->GetNumberOfPoints() > 1,
                 dealii::ExcMessage(filename +
                                    " holds no points: is it a VTK XML "
@@ -123,11 +116,8 @@ namespace kessel::network
     std::vector<vtkIdType> queue{inlet};
     std::map<int, std::vector<std::pair<double, vtkIdType>>> branch_points;
     std::set<std::pair<int, int>>                            links;
-    auto point = [&](const vtkIdType p) {
-      double x[3];
-      data->GetPoint(p, x);
-      return dealii::Point<3>(x[0], x[1], x[2]);
-    };
+    const std::vector<dealii::Point<3>> coordinates = points_of(data);
+    auto point      = [&](const vtkIdType p) { return coordinates[p]; };
     distance[inlet] = 0.;
     for (std::size_t q = 0; q < queue.size(); ++q)
       {
@@ -258,10 +248,6 @@ namespace kessel::network
       data->GetPointData()->AddArray(a);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(data);
-    writer->SetWriteToOutputString(true);
-    writer->Write();
-    base::AtomicFile file(filename);
-    file.stream() << writer->GetOutputString();
-    file.commit();
+    write_vtk_xml(writer, filename);
   }
 } // namespace kessel::network

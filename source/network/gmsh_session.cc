@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <kessel/network/gmsh_session.h>
+#include <kessel/network/vtk_io.h>
 
 #include <gmsh.h>
 
@@ -53,9 +54,7 @@ namespace kessel::network
   extract_gmsh_mesh(const std::string &source)
   {
     // gmsh's hexahedron and quad numbering are VTK's.
-    constexpr unsigned int vtk_hex[8]  = {0, 1, 3, 2, 4, 5, 7, 6};
-    constexpr unsigned int vtk_quad[4] = {0, 1, 3, 2};
-    VolumeMesh             mesh;
+    VolumeMesh mesh;
     try
       {
         std::vector<std::size_t> tags;
@@ -86,7 +85,7 @@ namespace kessel::network
         for (std::size_t e = 0; e < elements.size(); ++e)
           for (unsigned int i = 0; i < nc; ++i)
             mesh.cells.push_back(
-              index.at(nodes[nc * e + (nc == 8 ? vtk_hex[i] : i)]));
+              index.at(nodes[nc * e + (nc == 8 ? vtk_hex_order[i] : i)]));
         gmsh::vectorpair groups;
         gmsh::model::getPhysicalGroups(groups, 2);
         AssertThrow(!groups.empty(),
@@ -115,8 +114,8 @@ namespace kessel::network
                 for (std::size_t e = 0; e < elements.size(); ++e)
                   {
                     for (unsigned int i = 0; i < nf; ++i)
-                      mesh.boundary_faces.push_back(
-                        index.at(nodes[nf * e + (nf == 4 ? vtk_quad[i] : i)]));
+                      mesh.boundary_faces.push_back(index.at(
+                        nodes[nf * e + (nf == 4 ? vtk_quad_order[i] : i)]));
                     mesh.boundary_face_id.push_back(tag);
                   }
               }

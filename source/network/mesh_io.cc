@@ -3,6 +3,7 @@
 #include <kessel/base/atomic_file.h>
 #include <kessel/network/gmsh_session.h>
 #include <kessel/network/volume_mesh.h>
+#include <kessel/network/vtk_io.h>
 
 #include <gmsh.h>
 #include <nlohmann/json.hpp>
@@ -17,11 +18,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridReader.h>
 #include <vtkXMLUnstructuredGridWriter.h>
-#include <vtkXMLWriter.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -33,19 +32,6 @@ namespace kessel::network
   namespace
   {
     namespace fs = std::filesystem;
-
-    /// VTK's hexahedron numbering (counter-clockwise bottom, then top)
-    /// against deal.II's lexicographic one; the map is its own inverse.
-    constexpr unsigned int vtk_hex[8]  = {0, 1, 3, 2, 4, 5, 7, 6};
-    constexpr unsigned int vtk_quad[4] = {0, 1, 3, 2};
-
-    void
-    require_file(const std::string &filename, const std::string &what)
-    {
-      AssertThrow(fs::exists(filename),
-                  dealii::ExcMessage("The " + what + " '" + filename +
-                                     "' does not exist."));
-    }
 
     /// Volume points and cells of a .vtu; returns GlobalNodeID -> index
     /// (the identity + 1 if the file has no GlobalNodeID).
@@ -61,13 +47,7 @@ namespace kessel::network
                   dealii::ExcMessage(filename +
                                      " holds no cells: is it a VTK XML "
                                      "UnstructuredGrid (.vtu)?"));
-      mesh.points.resize(grid->GetNumberOfPoints());
-      for (vtkIdType p = 0; p < grid->GetNumberOfPoints(); ++p)
-        {
-          double x[3];
-          grid->GetPoint(p, x);
-          mesh.points[p] = dealii::Point<3>(x[0], x[1], x[2]);
-        }
+      mesh.points          = points_of(grid);
       const int first_type = grid->GetCellType(0);
       AssertThrow(first_type == VTK_TETRA || first_type == VTK_HEXAHEDRON,
                   dealii::ExcMessage(filename +
@@ -86,7 +66,7 @@ namespace kessel::network
           grid->GetCellPoints(c, ids);
           for (unsigned int i = 0; i < mesh.vertices_per_cell; ++i)
             mesh.cells.push_back(
-              ids->GetId(mesh.vertices_per_cell == 8 ? vtk_hex[i] : i));
+              ids->GetId(mesh.vertices_per_cell == 8 ? vtk_hex_order[i] : i));
         }
       std::unordered_map<long, unsigned int> index;
       vtkDataArray *gid = grid->GetPointData()->GetArray("GlobalNodeID");
@@ -97,19 +77,16 @@ namespace kessel::network
     }
 
     /// Appends the polygons of a surface .vtp to the boundary faces of
-    /// @p mesh; points are matched by GlobalNodeID. The face id is @p id,
-    /// or the cell's ModelFaceID if @p id < 0.
-    void
+    /// @p mesh (points matched by GlobalNodeID; the face ids are left to
+    /// the caller) and returns their ModelFaceIDs (empty if the file has
+    /// none).
+    std::vector<unsigned int>
     append_surface_faces(const std::string                            &filename,
                          const std::unordered_map<long, unsigned int> &index,
-                         const long                                    id,
                          VolumeMesh                                   &mesh)
     {
-      require_file(filename, "surface");
-      vtkNew<vtkXMLPolyDataReader> reader;
-      reader->SetFileName(filename.c_str());
-      reader->Update();
-      vtkPolyData *data = reader->GetOutput();
+      const vtkSmartPointer<vtkPolyData> data =
+        read_polydata(filename, "surface");
       AssertThrow(data != nullptr && data->GetNumberOfPolys() > 0,
                   dealii::ExcMessage(filename + " holds no polygons."));
       vtkDataArray *gid = data->GetPointData()->GetArray("GlobalNodeID");
@@ -118,24 +95,23 @@ namespace kessel::network
                                      " has no point array 'GlobalNodeID' that "
                                      "links its points to the volume mesh."));
       vtkDataArray *face_id = data->GetCellData()->GetArray("ModelFaceID");
-      AssertThrow(id >= 0 || face_id != nullptr,
-                  dealii::ExcMessage(filename +
-                                     " has no cell array 'ModelFaceID'."));
-      vtkCellArray     *polys = data->GetPolys();
-      vtkNew<vtkIdList> ids;
+      std::vector<unsigned int> face_ids;
+      vtkCellArray             *polys = data->GetPolys();
+      vtkNew<vtkIdList>         ids;
       polys->InitTraversal();
       const vtkIdType first_poly =
         data->GetNumberOfVerts() + data->GetNumberOfLines();
+      const unsigned int nf = mesh.vertices_per_face;
       for (vtkIdType c = 0; polys->GetNextCell(ids); ++c)
         {
-          AssertThrow(ids->GetNumberOfIds() == mesh.vertices_per_face,
+          AssertThrow(ids->GetNumberOfIds() == nf,
                       dealii::ExcMessage(
                         filename + ": polygon " + std::to_string(c) +
                         " does not match the volume cells' faces."));
-          for (unsigned int i = 0; i < mesh.vertices_per_face; ++i)
+          for (unsigned int i = 0; i < nf; ++i)
             {
-              const long g  = static_cast<long>(gid->GetTuple1(
-                ids->GetId(mesh.vertices_per_face == 4 ? vtk_quad[i] : i)));
+              const long g = static_cast<long>(
+                gid->GetTuple1(ids->GetId(nf == 4 ? vtk_quad_order[i] : i)));
               const auto it = index.find(g);
               AssertThrow(it != index.end(),
                           dealii::ExcMessage(
@@ -143,11 +119,11 @@ namespace kessel::network
                             " is not a node of the volume mesh."));
               mesh.boundary_faces.push_back(it->second);
             }
-          mesh.boundary_face_id.push_back(
-            id >= 0 ?
-              id :
+          if (face_id != nullptr)
+            face_ids.push_back(
               static_cast<unsigned int>(face_id->GetTuple1(first_poly + c)));
         }
+      return face_ids;
     }
 
     /// Names from @p faces; unnamed planar faces are caps, others walls.
@@ -158,10 +134,7 @@ namespace kessel::network
         if (const auto f = faces.find(id); f != faces.end())
           mesh.faces[id] = f->second;
         else if (mesh.faces.count(id) == 0)
-          mesh.faces[id] = FaceInfo{"face_" + std::to_string(id),
-                                    g.max_normal_deviation < 5. * M_PI / 180. ?
-                                      FaceType::cap :
-                                      FaceType::wall};
+          mesh.faces[id] = unnamed_face(id, g);
     }
 
     VolumeMesh
@@ -193,16 +166,18 @@ namespace kessel::network
       VolumeMesh mesh;
       const auto index = read_vtu_cells(vtu.string(), mesh);
       // Face id = the file's ModelFaceID if every file has a distinct
-      // constant one (SimVascular writes them), else 1, 2, ... by name.
-      std::vector<unsigned int> ids;
+      // constant non-zero one (SimVascular writes them), else 1, 2, ... by
+      // name.
+      std::vector<unsigned int> ids, n_faces;
       for (const auto &file : files)
         {
-          VolumeMesh probe;
-          probe.vertices_per_face = mesh.vertices_per_face;
-          append_surface_faces(file.string(), index, -1, probe);
-          const std::set<unsigned int> present(probe.boundary_face_id.begin(),
-                                               probe.boundary_face_id.end());
+          const unsigned int              before = mesh.n_boundary_faces();
+          const std::vector<unsigned int> model_ids =
+            append_surface_faces(file.string(), index, mesh);
+          const std::set<unsigned int> present(model_ids.begin(),
+                                               model_ids.end());
           ids.push_back(present.size() == 1 ? *present.begin() : 0);
+          n_faces.push_back(mesh.n_boundary_faces() - before);
         }
       const bool own_ids =
         std::set<unsigned int>(ids.begin(), ids.end()).size() == ids.size() &&
@@ -210,7 +185,9 @@ namespace kessel::network
       for (std::size_t f = 0; f < files.size(); ++f)
         {
           const unsigned int id = own_ids ? ids[f] : f + 1;
-          append_surface_faces(files[f].string(), index, id, mesh);
+          mesh.boundary_face_id.insert(mesh.boundary_face_id.end(),
+                                       n_faces[f],
+                                       id);
           const std::string name = files[f].stem().string();
           mesh.faces[id]         = FaceInfo{name, face_type_from_name(name)};
         }
@@ -270,7 +247,11 @@ namespace kessel::network
         else
           {
             const auto index = read_vtu_cells(filename, mesh);
-            append_surface_faces(surface_file, index, -1, mesh);
+            mesh.boundary_face_id =
+              append_surface_faces(surface_file, index, mesh);
+            AssertThrow(mesh.boundary_face_id.size() == mesh.n_boundary_faces(),
+                        dealii::ExcMessage(surface_file + " has no cell array "
+                                                          "'ModelFaceID'."));
             name_faces(mesh, faces);
           }
       }
@@ -289,14 +270,6 @@ namespace kessel::network
 
   namespace
   {
-    std::string
-    xml_string(vtkXMLWriter *writer)
-    {
-      writer->SetWriteToOutputString(true);
-      writer->Write();
-      return writer->GetOutputString();
-    }
-
     void
     write_text(const std::string &filename, const std::string &text)
     {
@@ -305,10 +278,12 @@ namespace kessel::network
       file.commit();
     }
 
-    /// The boundary faces with id @p id (all if @p id < 0) as PolyData with
-    /// GlobalNodeID (1-based, as SimVascular) and ModelFaceID.
-    std::string
-    face_polydata(const VolumeMesh &mesh, const long id)
+    /// Writes the boundary faces with id @p id (all if @p id < 0) as
+    /// PolyData with GlobalNodeID (1-based, as SimVascular) and ModelFaceID.
+    void
+    write_face_polydata(const VolumeMesh  &mesh,
+                        const long         id,
+                        const std::string &filename)
     {
       std::unordered_map<unsigned int, vtkIdType> local;
       vtkNew<vtkPoints>                           points;
@@ -323,10 +298,10 @@ namespace kessel::network
             for (unsigned int i = 0; i < mesh.vertices_per_face; ++i)
               {
                 const unsigned int v =
-                  mesh
-                    .boundary_faces[mesh.vertices_per_face * f +
-                                    (mesh.vertices_per_face == 4 ? vtk_quad[i] :
-                                                                   i)];
+                  mesh.boundary_faces[mesh.vertices_per_face * f +
+                                      (mesh.vertices_per_face == 4 ?
+                                         vtk_quad_order[i] :
+                                         i)];
                 auto [it, is_new] = local.emplace(v, local.size());
                 if (is_new)
                   {
@@ -346,7 +321,7 @@ namespace kessel::network
       data->GetCellData()->AddArray(face_id);
       vtkNew<vtkXMLPolyDataWriter> writer;
       writer->SetInputData(data);
-      return xml_string(writer);
+      write_vtk_xml(writer, filename);
     }
   } // namespace
 
@@ -410,8 +385,9 @@ namespace kessel::network
       {
         vtkIdType ids[8];
         for (unsigned int i = 0; i < mesh.vertices_per_cell; ++i)
-          ids[i] = mesh.cells[mesh.vertices_per_cell * c +
-                              (mesh.vertices_per_cell == 8 ? vtk_hex[i] : i)];
+          ids[i] =
+            mesh.cells[mesh.vertices_per_cell * c +
+                       (mesh.vertices_per_cell == 8 ? vtk_hex_order[i] : i)];
         grid->InsertNextCell(mesh.vertices_per_cell == 4 ? VTK_TETRA :
                                                            VTK_HEXAHEDRON,
                              mesh.vertices_per_cell,
@@ -424,17 +400,17 @@ namespace kessel::network
     grid->GetCellData()->AddArray(region);
     vtkNew<vtkXMLUnstructuredGridWriter> writer;
     writer->SetInputData(grid);
-    write_text((dir / "mesh.vtu").string(), xml_string(writer));
+    write_vtk_xml(writer, (dir / "mesh.vtu").string());
 
     std::string table = "# face id, name, type (Kessel face table)\n";
     for (const auto &[id, info] : mesh.faces)
       {
-        write_text((dir / "mesh-surfaces" / (info.name + ".vtp")).string(),
-                   face_polydata(mesh, id));
+        write_face_polydata(
+          mesh, id, (dir / "mesh-surfaces" / (info.name + ".vtp")).string());
         table += std::to_string(id) + ' ' + info.name + ' ' +
                  (info.type == FaceType::cap ? "cap" : "wall") + '\n';
       }
-    write_text((dir / "mesh_surface.vtp").string(), face_polydata(mesh, -1));
+    write_face_polydata(mesh, -1, (dir / "mesh_surface.vtp").string());
     write_text((dir / "faces.txt").string(), table);
     write_text((dir / "mesh_summary.json").string(), mesh_summary_json(mesh));
   }

@@ -1,8 +1,8 @@
 #include <deal.II/base/exceptions.h>
 
-#include <kessel/base/atomic_file.h>
 #include <kessel/base/text_file.h>
 #include <kessel/network/surface.h>
+#include <kessel/network/vtk_io.h>
 
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
@@ -14,12 +14,10 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 namespace kessel::network
@@ -224,6 +222,17 @@ namespace kessel::network
 
 
 
+  FaceInfo
+  unnamed_face(const unsigned int id, const FaceGeometry &geometry)
+  {
+    return FaceInfo{"face_" + std::to_string(id),
+                    geometry.max_normal_deviation < 5. * M_PI / 180. ?
+                      FaceType::cap :
+                      FaceType::wall};
+  }
+
+
+
   std::map<unsigned int, FaceGeometry>
   Surface::face_geometry() const
   {
@@ -294,13 +303,8 @@ namespace kessel::network
   Surface
   read_surface(const std::string &filename, const FaceTable &faces)
   {
-    AssertThrow(std::filesystem::exists(filename),
-                dealii::ExcMessage("The surface file '" + filename +
-                                   "' does not exist."));
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(filename.c_str());
-    reader->Update();
-    vtkPolyData *data = reader->GetOutput();
+    const vtkSmartPointer<vtkPolyData> data =
+      read_polydata(filename, "surface file");
     AssertThrow(data != nullptr && data->GetNumberOfPolys() > 0,
                 dealii::ExcMessage(filename +
                                    " holds no polygons: is it a VTK XML "
@@ -313,13 +317,7 @@ namespace kessel::network
                              "caps) are numbered, as SimVascular writes it."));
 
     Surface surface;
-    surface.points.resize(data->GetNumberOfPoints());
-    for (vtkIdType p = 0; p < data->GetNumberOfPoints(); ++p)
-      {
-        double x[3];
-        data->GetPoint(p, x);
-        surface.points[p] = dealii::Point<3>(x[0], x[1], x[2]);
-      }
+    surface.points          = points_of(data);
     vtkCellArray     *polys = data->GetPolys();
     vtkNew<vtkIdList> ids;
     polys->InitTraversal();
@@ -361,11 +359,7 @@ namespace kessel::network
       if (const auto f = faces.find(id); f != faces.end())
         surface.faces[id] = f->second;
       else
-        // Unnamed: planar faces (all normals within 5 degrees) are caps.
-        surface.faces[id] =
-          FaceInfo{"face_" + std::to_string(id),
-                   g.max_normal_deviation < 5. * M_PI / 180. ? FaceType::cap :
-                                                               FaceType::wall};
+        surface.faces[id] = unnamed_face(id, g);
     return surface;
   }
 
@@ -394,10 +388,6 @@ namespace kessel::network
     data->GetCellData()->AddArray(face_id);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(data);
-    writer->SetWriteToOutputString(true);
-    writer->Write();
-    base::AtomicFile file(filename);
-    file.stream() << writer->GetOutputString();
-    file.commit();
+    write_vtk_xml(writer, filename);
   }
 } // namespace kessel::network

@@ -153,12 +153,29 @@ namespace kessel::network
   compute_statistics(const VolumeMesh &mesh)
   {
     MeshStatistics s;
-    s.cells           = mesh.n_cells();
-    s.nodes           = mesh.points.size();
-    s.min_quality     = 1e300;
-    s.max_quality     = 0.;
-    s.min_edge        = 1e300;
-    const auto &edges = mesh.vertices_per_cell == 4 ? tet_faces : hex_faces;
+    s.cells       = mesh.n_cells();
+    s.nodes       = mesh.points.size();
+    s.min_quality = 1e300;
+    s.max_quality = 0.;
+    s.min_edge    = 1e300;
+    // Vertex pairs of the edges (deal.II numbering; hexahedra: along x,
+    // y, z).
+    static const std::vector<std::array<unsigned int, 2>> tet_edges = {
+      {{0, 1}}, {{0, 2}}, {{0, 3}}, {{1, 2}}, {{1, 3}}, {{2, 3}}};
+    static const std::vector<std::array<unsigned int, 2>> hex_edges = {{{0, 1}},
+                                                                       {{2, 3}},
+                                                                       {{4, 5}},
+                                                                       {{6, 7}},
+                                                                       {{0, 2}},
+                                                                       {{1, 3}},
+                                                                       {{4, 6}},
+                                                                       {{5, 7}},
+                                                                       {{0, 4}},
+                                                                       {{1, 5}},
+                                                                       {{2, 6}},
+                                                                       {{3,
+                                                                         7}}};
+    const auto &edges = mesh.vertices_per_cell == 4 ? tet_edges : hex_edges;
     for (unsigned int c = 0; c < mesh.n_cells(); ++c)
       {
         s.volume += cell_volume(mesh, c);
@@ -166,23 +183,12 @@ namespace kessel::network
         s.min_quality         = std::min(s.min_quality, q);
         s.max_quality         = std::max(s.max_quality, q);
         const unsigned int *v = &mesh.cells[mesh.vertices_per_cell * c];
-        // Edges: consecutive face vertices (tets) or the lexicographic
-        // face's sides (hexes, 0-1, 1-3, 3-2, 2-0).
-        for (const auto &f : edges)
-          for (unsigned int i = 0; i < f.size(); ++i)
-            {
-              const unsigned int a =
-                f[mesh.vertices_per_cell == 4 ?
-                    i :
-                    std::vector<unsigned int>{0, 1, 3, 2}[i]];
-              const unsigned int b =
-                f[mesh.vertices_per_cell == 4 ?
-                    (i + 1) % 3 :
-                    std::vector<unsigned int>{1, 3, 2, 0}[i]];
-              const double l = mesh.points[v[a]].distance(mesh.points[v[b]]);
-              s.min_edge     = std::min(s.min_edge, l);
-              s.max_edge     = std::max(s.max_edge, l);
-            }
+        for (const auto &[a, b] : edges)
+          {
+            const double l = mesh.points[v[a]].distance(mesh.points[v[b]]);
+            s.min_edge     = std::min(s.min_edge, l);
+            s.max_edge     = std::max(s.max_edge, l);
+          }
       }
     s.faces = mesh.boundary_surface().face_geometry();
     return s;
@@ -203,12 +209,16 @@ namespace kessel::network
                   dealii::ExcMessage(source + ": a cell refers to point " +
                                      std::to_string(v) + " of " +
                                      std::to_string(mesh.points.size()) + "."));
-    double largest = 0.;
-    for (unsigned int c = 0; c < mesh.n_cells(); ++c)
-      largest = std::max(largest, std::abs(cell_volume(mesh, c)));
+    std::vector<double> volumes(mesh.n_cells());
+    double              largest = 0.;
     for (unsigned int c = 0; c < mesh.n_cells(); ++c)
       {
-        const double V = cell_volume(mesh, c);
+        volumes[c] = cell_volume(mesh, c);
+        largest    = std::max(largest, std::abs(volumes[c]));
+      }
+    for (unsigned int c = 0; c < mesh.n_cells(); ++c)
+      {
+        const double V = volumes[c];
         AssertThrow(V > 1e-12 * largest,
                     dealii::ExcMessage(source + ": cell " + std::to_string(c) +
                                        (V < -1e-12 * largest ?

@@ -59,6 +59,11 @@ namespace kessel::network
     unsigned int         n_triangles          = 0;
   };
 
+  /// Name `face_<id>` and type for a face no table names: planar faces
+  /// (all normals within 5 degrees of the mean) are caps, others walls.
+  FaceInfo
+  unnamed_face(unsigned int id, const FaceGeometry &geometry);
+
   /**
    * A closed triangulated vessel surface whose triangles carry a face id
    * (SimVascular's ModelFaceID), with the face names.
