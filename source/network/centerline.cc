@@ -162,10 +162,12 @@ namespace kessel::network
             branch.distance_from_inlet.push_back(points[k].first);
             if (path != nullptr)
               branch.path.push_back(path->GetTuple1(id_k));
-            const double r = radius != nullptr ? radius->GetTuple1(id_k) : 0.;
+            // One of the two arrays is present; the other follows from it.
+            const double A = area != nullptr ? area->GetTuple1(id_k) : 0.;
+            const double r = radius != nullptr ? radius->GetTuple1(id_k) :
+                                                 std::sqrt(A / M_PI);
             branch.radius.push_back(r);
-            branch.area.push_back(area != nullptr ? area->GetTuple1(id_k) :
-                                                    M_PI * r * r);
+            branch.area.push_back(area != nullptr ? A : M_PI * r * r);
           }
         // Tangents by central differences.
         const std::size_t n = branch.points.size();

@@ -6,6 +6,12 @@
 
 #include <kessel/network/centerline.h>
 
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -42,6 +48,31 @@ main()
     std::cout << "inlet to the end of branch " << centerline.branches[b].id
               << ": " << centerline.branches[b].distance_from_inlet.back()
               << " cm along the centreline\n";
+  // Without MaximumInscribedSphereRadius the radius is the equivalent
+  // radius of the section area.
+  {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir + "centerlines.vtp").c_str());
+    reader->Update();
+    reader->GetOutput()->GetPointData()->RemoveArray(
+      "MaximumInscribedSphereRadius");
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(reader->GetOutput());
+    writer->SetFileName("area-only.vtp");
+    writer->Write();
+    const auto area_only = kessel::network::read_centerline("area-only.vtp");
+    double     worst     = 0.;
+    for (const auto &b : area_only.branches)
+      for (std::size_t k = 0; k < b.points.size(); ++k)
+        worst =
+          std::max(worst, std::abs(b.radius[k] - std::sqrt(b.area[k] / M_PI)));
+    std::cout
+      << "without MaximumInscribedSphereRadius: radius = sqrt(A/pi) "
+         "within 1e-12 cm: "
+      << (worst < 1e-12 ? "yes" : "no") << ", at mid-branch 0: "
+      << area_only.branches[0].radius[area_only.branches[0].radius.size() / 2]
+      << " cm\n";
+  }
   try
     {
       kessel::network::read_centerline(dir + "model_surface.vtp");

@@ -12,7 +12,8 @@ namespace kessel::network
   /**
    * One branch of a vessel centreline: its points in flow order with arc
    * length from the branch start (cm), the section area (cm^2), the
-   * maximum inscribed sphere radius (cm) and the unit tangent.
+   * maximum inscribed sphere radius (cm; the equivalent radius sqrt(A/pi)
+   * if the file has no MaximumInscribedSphereRadius) and the unit tangent.
    */
   struct Branch
   {
