@@ -180,6 +180,22 @@ namespace kessel::network
 
 
 
+  namespace
+  {
+    /// The condition given for outlet cap @p cap (throws if none).
+    const OutletCondition &
+    outlet_condition(const NetworkParameters &p, const std::string &cap)
+    {
+      const auto c = p.outlets.find(cap);
+      AssertThrow(c != p.outlets.end(),
+                  dealii::ExcMessage("Outlet conditions: the outlet cap '" +
+                                     cap + "' has no condition."));
+      return c->second;
+    }
+  } // namespace
+
+
+
   VesselNetwork
   build_vessel_network(
     const Centerline                                            &centerline,
@@ -310,10 +326,8 @@ namespace kessel::network
 
     // Conditions for exactly the outlets.
     for (const auto &s : network.segments)
-      if (!s.outlet.empty())
-        AssertThrow(p.outlets.empty() || p.outlets.count(s.outlet) != 0,
-                    dealii::ExcMessage("Outlet conditions: the outlet cap '" +
-                                       s.outlet + "' has no condition."));
+      if (!s.outlet.empty() && !p.outlets.empty())
+        outlet_condition(p, s.outlet);
     for (const auto &[name, c] : p.outlets)
       AssertThrow(std::any_of(network.segments.begin(),
                               network.segments.end(),
@@ -390,15 +404,11 @@ namespace kessel::network
         seg.material    = "MAT1";
         if (!v.outlet.empty())
           {
-            const auto c = p.outlets.find(v.outlet);
-            AssertThrow(c != p.outlets.end(),
-                        dealii::ExcMessage("Outlet conditions: the outlet "
-                                           "cap '" +
-                                           v.outlet + "' has no condition."));
-            seg.outlet_condition = c->second.type;
-            seg.outlet_table     = "BC_" + v.outlet;
-            auto &rows           = m.tables[seg.outlet_table];
-            for (const double x : c->second.values)
+            const OutletCondition &c = outlet_condition(p, v.outlet);
+            seg.outlet_condition     = c.type;
+            seg.outlet_table         = "BC_" + v.outlet;
+            auto &rows               = m.tables[seg.outlet_table];
+            for (const double x : c.values)
               rows.emplace_back(0., x);
           }
         m.segments.push_back(seg);
@@ -453,21 +463,17 @@ namespace kessel::network
         if (!v.outlet.empty())
           {
             vessel["boundary_conditions"]["outlet"] = v.outlet;
-            const auto c                            = p.outlets.find(v.outlet);
-            AssertThrow(c != p.outlets.end(),
-                        dealii::ExcMessage("Outlet conditions: the outlet "
-                                           "cap '" +
-                                           v.outlet + "' has no condition."));
-            const auto            &x = c->second.values;
+            const OutletCondition &c = outlet_condition(p, v.outlet);
+            const auto            &x = c.values;
             nlohmann::ordered_json values;
-            if (c->second.type == "RCR")
+            if (c.type == "RCR")
               values = {{"Rp", x[0]}, {"C", x[1]}, {"Rd", x[2]}, {"Pd", x[3]}};
-            else if (c->second.type == "RESISTANCE")
+            else if (c.type == "RESISTANCE")
               values = {{"R", x[0]}, {"Pd", x[1]}};
             else
               values = {{"P", x[0]}};
             bcs.push_back({{"bc_name", v.outlet},
-                           {"bc_type", c->second.type},
+                           {"bc_type", c.type},
                            {"bc_values", values}});
           }
         vessel["vessel_id"]             = s;
