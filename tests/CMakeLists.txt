@@ -6,7 +6,7 @@ set(TEST_TARGET kessel-bin)
 # Parameter files (.prm.in) see @KESSEL_SHARED_DATA@ and @SOURCE_DIR@;
 # .cc tests see the macro KESSEL_SHARED_DATA.
 add_compile_definitions(KESSEL_SHARED_DATA="${KESSEL_SHARED_DATA}")
-foreach(_area base lumped periodicity oned network)
+foreach(_area base lumped periodicity oned network threed)
   add_subdirectory(${_area})
 endforeach()
 

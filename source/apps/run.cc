@@ -2,6 +2,7 @@
 
 #include <kessel/apps/lumped_run.h>
 #include <kessel/apps/run.h>
+#include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/network/builtin_models.h>
 #include <kessel/network/mesher.h>
@@ -16,8 +17,9 @@ namespace kessel::apps
   {
     prm.declare_entry("Model",
                       "lumped",
-                      dealii::Patterns::Selection("lumped"),
-                      "Which fidelity to run: lumped (0D network).");
+                      dealii::Patterns::Selection("lumped|navier-stokes"),
+                      "Which fidelity to run: lumped (0D network) or "
+                      "navier-stokes (3D, subsection Navier-Stokes).");
     prm.declare_entry("Output directory",
                       "results",
                       dealii::Patterns::FileName(
@@ -25,6 +27,7 @@ namespace kessel::apps
                       "Where results are written, relative to the working "
                       "directory; created if missing.");
     LumpedRun::declare_parameters(prm);
+    ThreeDRun::declare_parameters(prm);
     // Geometry and reduced models (read by `kessel mesh` and `kessel
     // network --parameters`).
     network::BuiltinGeometry::declare_parameters(prm);
@@ -45,7 +48,13 @@ namespace kessel::apps
     prm.parse_input(filename);
 
     const std::string directory = base::directory_of(filename);
-    LumpedRun         run;
+    if (prm.get("Model") == "navier-stokes")
+      {
+        ThreeDRun run;
+        run.parse_parameters(prm, directory);
+        return run.run(log);
+      }
+    LumpedRun run;
     run.parse_parameters(prm, directory);
     return run.run(log);
   }

@@ -1,0 +1,61 @@
+#ifndef KESSEL_THREED_FLOW_MESH_H
+#define KESSEL_THREED_FLOW_MESH_H
+
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/distributed/tria_base.h>
+
+#include <kessel/network/builtin_models.h>
+#include <kessel/network/mesher.h>
+#include <kessel/network/volume_mesh.h>
+
+#include <memory>
+#include <string>
+
+namespace kessel::threed
+{
+  /**
+   * Where the 3D mesh comes from (prm `subsection Mesh` of `Navier-Stokes`):
+   * a built-in model meshed with tetrahedra (`cylinder`, `bifurcation`,
+   * `aorta`, from `Built-in model` and `Meshing`), the hexahedral cylinder
+   * (`hex-cylinder`), or a mesh file the network readers know (SimVascular
+   * mesh-complete directory, .vtu + surface, gmsh .msh).
+   */
+  struct MeshSource
+  {
+    std::string source = "cylinder";
+    std::string surface_file;
+    std::string face_names;
+    unsigned int hex_refinements = 1;
+    network::BuiltinGeometry geometry;
+    network::MeshingOptions  meshing;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    /// Reads `Mesh` in the current subsection and the top-level `Built-in
+    /// model` and `Meshing` from @p top; files relative to @p directory.
+    void
+    parse_parameters(dealii::ParameterHandler &prm,
+                     const std::string        &directory);
+  };
+
+  /**
+   * The distributed mesh of a 3D run: tetrahedra in a
+   * parallel::fullydistributed::Triangulation partitioned by METIS, or
+   * hexahedra in a p4est parallel::distributed::Triangulation; plus the
+   * whole mesh as a VolumeMesh on every rank (the face table, inlet
+   * profiles and statistics need the complete caps).
+   */
+  struct FlowMesh
+  {
+    std::unique_ptr<dealii::parallel::TriangulationBase<3>> triangulation;
+    network::VolumeMesh                                     serial;
+    bool                                                    simplex = true;
+  };
+
+  /// Builds the mesh on @p comm (rank 0 reads or meshes, then broadcasts).
+  FlowMesh
+  make_flow_mesh(const MeshSource &source, const MPI_Comm comm);
+} // namespace kessel::threed
+
+#endif

@@ -1,0 +1,112 @@
+#ifndef KESSEL_THREED_LINEAR_SOLVER_H
+#define KESSEL_THREED_LINEAR_SOLVER_H
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/trilinos_block_sparse_matrix.h>
+#include <deal.II/lac/trilinos_parallel_block_vector.h>
+#include <deal.II/lac/trilinos_precondition.h>
+
+#include <memory>
+#include <vector>
+
+class Epetra_CrsMatrix;
+
+namespace kessel::threed
+{
+  /// GMRES settings (prm `subsection Linear solver`).
+  struct LinearSolverParameters
+  {
+    double       tolerance      = 1e-6;
+    unsigned int max_iterations = 500;
+    unsigned int restart        = 100;
+    /// Rebuild the AMG hierarchies at every Newton iteration instead of
+    /// once per time step.
+    bool every_iteration = false;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  using BlockMatrix = dealii::TrilinosWrappers::BlockSparseMatrix;
+  using BlockVector = dealii::TrilinosWrappers::MPI::BlockVector;
+  using Vector      = dealii::TrilinosWrappers::MPI::Vector;
+
+  /**
+   * The Newton matrix of the velocity-pressure system, [A G; D C], plus one
+   * rank-one term s_k v_k v_k^T per implicitly coupled outlet on the velocity
+   * block (s_k = dP_k/dQ_k, v_k = int_{Gamma_k} N n). The rank-one terms are
+   * applied in the product, never assembled: a dense coupling of all cap
+   * nodes would fill the matrix.
+   */
+  class SystemOperator
+  {
+  public:
+    SystemOperator(const BlockMatrix         &matrix,
+                   const std::vector<Vector> &vectors,
+                   const std::vector<double> &scales);
+    void
+    vmult(BlockVector &dst, const BlockVector &src) const;
+
+  private:
+    const BlockMatrix         &matrix;
+    const std::vector<Vector> &vectors;
+    const std::vector<double> &scales;
+  };
+
+  /**
+   * Block upper-triangular preconditioner [Â G; 0 Ŝ]^{-1}: Â^{-1} one ML AMG
+   * cycle on the velocity block (NSSA settings for the convective operator,
+   * the three constant modes), Ŝ^{-1} one AMG cycle on the SIMPLE Schur
+   * complement C - D diag(A)^{-1} G. The outlets' rank-one terms enter Â
+   * exactly through the Woodbury identity
+   * (Â + V S V^T)^{-1} = Â^{-1} - Z (I + S V^T Z)^{-1} S V^T Â^{-1},
+   * Z = Â^{-1} V, so the iteration count does not grow with the outlet
+   * resistances (Esmaily-Moghadam et al. 2013).
+   */
+  class BlockPreconditioner
+  {
+  public:
+    BlockPreconditioner();
+    ~BlockPreconditioner();
+
+    /// Builds both AMG hierarchies and Z for the coupling vectors.
+    void
+    initialize(const BlockMatrix                    &matrix,
+               const std::vector<std::vector<bool>> &velocity_modes,
+               const std::vector<Vector>            &vectors);
+
+    /// Sets the scales s_k of the rank-one terms (cheap: k x k).
+    void
+    set_scales(const std::vector<double> &scales);
+
+    void
+    vmult(BlockVector &dst, const BlockVector &src) const;
+
+    bool
+    initialized() const;
+
+  private:
+    const BlockMatrix                        *matrix = nullptr;
+    dealii::TrilinosWrappers::PreconditionAMG velocity_amg, schur_amg;
+    std::unique_ptr<Epetra_CrsMatrix>         schur;
+    const std::vector<Vector>                *vectors = nullptr;
+    std::vector<Vector>                       z;
+    dealii::FullMatrix<double>                vtz;
+    dealii::FullMatrix<double>                woodbury;
+    std::vector<double>                       scales;
+    mutable Vector                            tmp;
+  };
+
+  /// Solves J x = b by FGMRES; returns the iterations (throws on failure).
+  unsigned int
+  solve_linear_system(const SystemOperator         &op,
+                      const BlockPreconditioner    &preconditioner,
+                      BlockVector                  &x,
+                      const BlockVector            &b,
+                      const LinearSolverParameters &parameters);
+} // namespace kessel::threed
+
+#endif

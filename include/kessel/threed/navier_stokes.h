@@ -1,0 +1,140 @@
+#ifndef KESSEL_THREED_NAVIER_STOKES_H
+#define KESSEL_THREED_NAVIER_STOKES_H
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+
+#include <kessel/coupling/outlet_model.h>
+#include <kessel/threed/flow_mesh.h>
+#include <kessel/threed/inflow.h>
+#include <kessel/threed/linear_solver.h>
+
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace kessel::threed
+{
+  /// Physics and time stepping of the 3D solver (CGS).
+  struct FlowParameters
+  {
+    double density = 1.06, viscosity = 0.04;
+    double time_step = 1e-3;
+    double rho_infinity = 0.5;
+    /// Stabilisation constants of tau_M (C_I for linear elements, C_t).
+    double c_inverse = 36., c_time = 4.;
+    unsigned int max_newton_iterations = 10;
+    double       residual_tolerance = 1e-6, absolute_tolerance = 1e-10;
+    double       increment_tolerance = 1e-6;
+    LinearSolverParameters linear;
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /// One time step as the solver reports it.
+  struct StepReport
+  {
+    unsigned int step = 0;
+    double       time = 0.;
+    unsigned int newton_iterations = 0, linear_iterations = 0;
+    double       momentum_residual = 0., continuity_residual = 0.;
+    double       relative_residual = 0., relative_increment = 0.;
+    /// Sum of all cap flows (cm^3/s) and that sum over the inflow.
+    double mass_balance = 0., relative_mass_balance = 0.;
+    double wall_time = 0.;
+    bool   converged = false;
+  };
+
+  /**
+   * Incompressible Navier–Stokes on a rigid vessel: P1-P1 (tetrahedra) or
+   * Q1-Q1 (hexahedra) with SUPG/PSPG/LSIC stabilisation, the residual-based
+   * form of Taylor, Hughes & Zarins (1998) and Bazilevs et al. (2007) in the
+   * scaling of svMultiPhysics:
+   *   (w, rho(u_t + u.grad u)) + (grad w, mu(grad u + grad u^T))
+   *   - (div w, p) + (q, div u) + (tau_M (rho u.grad w + grad q), r_M)
+   *   + (tau_C div w, div u) + sum_k P_k (w, n)_{Gamma_k} = 0,
+   * r_M = rho(u_t + u.grad u) + grad p, tau_M = (rho sqrt(C_t/dt^2 + u.G u
+   * + C_I nu^2 G:G))^{-1}, tau_C = (tau_M tr G)^{-1}. Time: generalised-alpha
+   * for first-order systems (Jansen, Whiting & Hulbert 2000): momentum at
+   * u_{n+alpha_f}, u_t at n+alpha_m; pressure, outlet tractions and the
+   * Galerkin continuity term at n+1, so that the cap flows balance at every
+   * step (the algebraic constraint holds at the step end, as the pressure
+   * that enforces it). Newton with the tangent linearised exactly except
+   * that tau_M, tau_C are frozen; outlet pressures P_k(Q_k) are implicit
+   * through rank-one terms (SystemOperator). Walls are no-slip, the inlet
+   * carries an InflowProfile, other caps an OutletModel.
+   */
+  class NavierStokes
+  {
+  public:
+    NavierStokes(FlowMesh &mesh, const FlowParameters &parameters,
+                 std::ostream &log);
+    ~NavierStokes();
+
+    /// The inlet cap and its profile (before setup()).
+    void
+    set_inlet(unsigned int face_id, std::shared_ptr<InflowProfile> profile);
+
+    /// The outlet model of cap @p face_id (before setup()).
+    void
+    set_outlet(unsigned int face_id,
+               std::shared_ptr<coupling::OutletModel> model);
+
+    /// Distributes dofs, builds matrices, cap vectors; u = 0, p = 0.
+    void
+    setup();
+
+    /// Advances one time step; throws if Newton does not converge.
+    StepReport
+    advance();
+
+    double
+    time() const;
+    unsigned int
+    step() const;
+
+    /// Caps in face-id order: names, flow (cm^3/s, outward) and mean
+    /// pressure (dyn/cm^2) of the current solution.
+    const std::vector<std::string> &
+    cap_names() const;
+    std::vector<double>
+    cap_flows() const;
+    std::vector<double>
+    cap_pressures() const;
+
+    /// Velocity (cm/s, components 0-2) and pressure (dyn/cm^2, component
+    /// 3) of the current solution at @p points (collective: every rank
+    /// gets the values at its own points; points outside the mesh give 0).
+    std::vector<dealii::Tensor<1, 4>>
+    evaluate(const std::vector<dealii::Point<3>> &points) const;
+
+    /// Writes velocity and pressure as PVTU (and appends to solution.pvd).
+    void
+    write_fields(const std::string &directory);
+
+    unsigned long
+    n_dofs() const;
+
+    dealii::TimerOutput &
+    timer();
+
+  private:
+    void
+    assemble(bool with_matrix);
+    void
+    set_boundary_values(double t);
+
+    struct Data;
+    std::unique_ptr<Data> d;
+  };
+} // namespace kessel::threed
+
+#endif
