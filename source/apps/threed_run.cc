@@ -83,7 +83,7 @@ namespace kessel::apps
                               const std::string        &directory)
   {
     output_directory =
-      base::resolve_path(directory, prm.get("Output directory"));
+      base::resolve_path(prm.get("Output directory"), directory);
     mesh.geometry.parse_parameters(prm);
     mesh.meshing.parse_parameters(prm);
     prm.enter_subsection("Navier-Stokes");
@@ -95,11 +95,11 @@ namespace kessel::apps
     inlet_name  = prm.get("Face");
     inflow_file = prm.get("File");
     if (!inflow_file.empty())
-      inflow_file = base::resolve_path(directory, inflow_file);
+      inflow_file = base::resolve_path(inflow_file, directory);
     steady_inflow              = prm.get_double("Steady flow");
     inflow_positive_into_model = prm.get_bool("Inflow positive into model");
     profile                    = prm.get("Profile");
-    fourier       = prm.get("Interpolation") == "fourier" || profile == "womersley";
+    fourier = prm.get("Interpolation") == "fourier" || profile == "womersley";
     fourier_modes = prm.get_integer("Fourier modes");
     prm.leave_subsection();
     prm.enter_subsection("Output");
@@ -135,8 +135,8 @@ namespace kessel::apps
   std::unique_ptr<ThreeDRun::Simulation>
   ThreeDRun::make_simulation(const MPI_Comm comm, std::ostream &log) const
   {
-    auto simulation  = std::make_unique<Simulation>();
-    simulation->mesh = threed::make_flow_mesh(mesh, comm);
+    auto simulation       = std::make_unique<Simulation>();
+    simulation->mesh      = threed::make_flow_mesh(mesh, comm);
     const auto  &faces    = simulation->mesh.serial.faces;
     unsigned int inlet_id = dealii::numbers::invalid_unsigned_int;
     std::string  cap_list;
@@ -148,9 +148,9 @@ namespace kessel::apps
             inlet_id = id;
         }
     AssertThrow(inlet_id != dealii::numbers::invalid_unsigned_int,
-                dealii::ExcMessage("Navier-Stokes: the inlet '" + inlet_name +
-                                   "' is not a cap of the mesh (caps:" +
-                                   cap_list + ")."));
+                dealii::ExcMessage(
+                  "Navier-Stokes: the inlet '" + inlet_name +
+                  "' is not a cap of the mesh (caps:" + cap_list + ")."));
 
     base::TimeSeries table(steady_inflow);
     if (!inflow_file.empty())
@@ -164,13 +164,14 @@ namespace kessel::apps
         base::TimeSeries(values[0]) :
         base::TimeSeries(table.times(), values, inflow_file);
     const threed::FlowWaveform waveform(outward, fourier, fourier_modes);
-    auto profile_function = std::make_shared<threed::InflowProfile>(
-      simulation->mesh.serial,
-      inlet_id,
-      threed::profile_type_from_name(profile),
-      waveform,
-      flow.density,
-      flow.viscosity);
+    auto                       profile_function =
+      std::make_shared<threed::InflowProfile>(simulation->mesh.serial,
+                                              inlet_id,
+                                              threed::profile_type_from_name(
+                                                profile),
+                                              waveform,
+                                              flow.density,
+                                              flow.viscosity);
 
     simulation->solver =
       std::make_unique<threed::NavierStokes>(simulation->mesh, flow, log);
@@ -190,10 +191,10 @@ namespace kessel::apps
           conditions.erase(c);
         }
     AssertThrow(conditions.empty(),
-                dealii::ExcMessage("Navier-Stokes: Outlet conditions names '" +
-                                   conditions.begin()->first +
-                                   "', which is not an outlet cap (caps:" +
-                                   cap_list + ")."));
+                dealii::ExcMessage(
+                  "Navier-Stokes: Outlet conditions names '" +
+                  conditions.begin()->first +
+                  "', which is not an outlet cap (caps:" + cap_list + ")."));
     solver.setup();
     return simulation;
   }
@@ -228,9 +229,9 @@ namespace kessel::apps
     if (root)
       {
         history.open(output_directory + "/outlets.csv");
-        AssertThrow(history, dealii::ExcMessage("Cannot write " +
-                                                output_directory +
-                                                "/outlets.csv"));
+        AssertThrow(history,
+                    dealii::ExcMessage("Cannot write " + output_directory +
+                                       "/outlets.csv"));
         history << "time";
         for (const auto &name : solver.cap_names())
           history << ",Q_" << name << ",p_" << name;
@@ -261,7 +262,8 @@ namespace kessel::apps
                       std::to_string(r.relative_residual) + " after " +
                       std::to_string(r.newton_iterations) +
                       " iterations. The outlet history up to the previous "
-                      "step is in " + output_directory + "/outlets.csv."));
+                      "step is in " +
+                      output_directory + "/outlets.csv."));
         record();
         print << std::setw(6) << r.step << std::setw(10) << std::setprecision(5)
               << r.time << std::setw(8) << r.newton_iterations << std::setw(7)

@@ -164,8 +164,8 @@ namespace kessel::network
               branch.path.push_back(path->GetTuple1(id_k));
             // One of the two arrays is present; the other follows from it.
             const double A = area != nullptr ? area->GetTuple1(id_k) : 0.;
-            const double r = radius != nullptr ? radius->GetTuple1(id_k) :
-                                                 std::sqrt(A / M_PI);
+            const double r =
+              radius != nullptr ? radius->GetTuple1(id_k) : std::sqrt(A / M_PI);
             branch.radius.push_back(r);
             branch.area.push_back(area != nullptr ? A : M_PI * r * r);
           }

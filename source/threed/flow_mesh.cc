@@ -52,10 +52,10 @@ namespace kessel::threed
     prm.enter_subsection("Mesh");
     source = prm.get("Source");
     if (!network::is_builtin_model(source) && source != "hex-cylinder")
-      source = base::resolve_path(directory, source);
+      source = base::resolve_path(source, directory);
     surface_file = prm.get("Surface file");
     if (!surface_file.empty())
-      surface_file = base::resolve_path(directory, surface_file);
+      surface_file = base::resolve_path(surface_file, directory);
     face_names      = prm.get("Face names");
     hex_refinements = prm.get_integer("Hex refinements");
     prm.leave_subsection();
@@ -87,7 +87,7 @@ namespace kessel::threed
           points.push_back(p[d]);
       std::vector<unsigned int> ints = {mesh.vertices_per_cell,
                                         mesh.vertices_per_face};
-      std::vector<std::string> names;
+      std::vector<std::string>  names;
       std::vector<unsigned int> ids, types;
       for (const auto &[id, info] : mesh.faces)
         {
@@ -95,7 +95,7 @@ namespace kessel::threed
           names.push_back(info.name);
           types.push_back(info.type == network::FaceType::cap);
         }
-      auto data = std::make_tuple(points,
+      auto data       = std::make_tuple(points,
                                   ints,
                                   mesh.cells,
                                   mesh.boundary_faces,
@@ -103,7 +103,7 @@ namespace kessel::threed
                                   ids,
                                   names,
                                   types);
-      data = dealii::Utilities::MPI::broadcast(comm, data, 0);
+      data            = dealii::Utilities::MPI::broadcast(comm, data, 0);
       std::tie(points,
                ints,
                mesh.cells,
@@ -131,21 +131,23 @@ namespace kessel::threed
   FlowMesh
   make_flow_mesh(const MeshSource &source, const MPI_Comm comm)
   {
-    FlowMesh mesh;
+    FlowMesh                 mesh;
     const network::FaceTable names = face_table(source.face_names);
     if (source.source == "hex-cylinder")
       {
-        mesh.simplex = false;
+        mesh.simplex   = false;
         auto geometry  = source.geometry;
         geometry.model = "cylinder";
-        auto tria = std::make_unique<dealii::parallel::distributed::Triangulation<3>>(comm);
+        auto tria =
+          std::make_unique<dealii::parallel::distributed::Triangulation<3>>(
+            comm);
         network::make_hex_cylinder(geometry, source.hex_refinements, *tria);
         dealii::Triangulation<3> serial;
         network::make_hex_cylinder(geometry, source.hex_refinements, serial);
         network::FaceTable faces = geometry.faces();
         for (const auto &[id, info] : names)
           faces[id] = info;
-        mesh.serial        = network::volume_mesh_from_triangulation(serial, faces);
+        mesh.serial = network::volume_mesh_from_triangulation(serial, faces);
         mesh.triangulation = std::move(tria);
         return mesh;
       }
@@ -156,21 +158,21 @@ namespace kessel::threed
     if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       try
         {
-        if (network::is_builtin_model(source.source))
-          {
-            auto geometry  = source.geometry;
-            geometry.model = source.source;
-            mesh.serial    = network::mesh_builtin(geometry, source.meshing);
-            for (const auto &[id, info] : names)
-              mesh.serial.faces[id] = info;
-          }
-        else
-          mesh.serial = network::read_volume_mesh(source.source,
-                                                  source.surface_file,
-                                                  names);
-        AssertThrow(mesh.serial.vertices_per_cell == 4 ||
-                      mesh.serial.vertices_per_cell == 8,
-                    dealii::ExcMessage("Unsupported cell type."));
+          if (network::is_builtin_model(source.source))
+            {
+              auto geometry  = source.geometry;
+              geometry.model = source.source;
+              mesh.serial    = network::mesh_builtin(geometry, source.meshing);
+              for (const auto &[id, info] : names)
+                mesh.serial.faces[id] = info;
+            }
+          else
+            mesh.serial = network::read_volume_mesh(source.source,
+                                                    source.surface_file,
+                                                    names);
+          AssertThrow(mesh.serial.vertices_per_cell == 4 ||
+                        mesh.serial.vertices_per_cell == 8,
+                      dealii::ExcMessage("Unsupported cell type."));
         }
       catch (const std::exception &e)
         {
@@ -188,11 +190,11 @@ namespace kessel::threed
     network::create_triangulation(mesh.serial, serial);
     dealii::GridTools::partition_triangulation(
       dealii::Utilities::MPI::n_mpi_processes(comm), serial);
-    const auto description =
-      dealii::TriangulationDescription::Utilities::
-        create_description_from_triangulation(serial, comm);
+    const auto description = dealii::TriangulationDescription::Utilities::
+      create_description_from_triangulation(serial, comm);
     auto tria =
-      std::make_unique<dealii::parallel::fullydistributed::Triangulation<3>>(comm);
+      std::make_unique<dealii::parallel::fullydistributed::Triangulation<3>>(
+        comm);
     tria->create_triangulation(description);
     mesh.triangulation = std::move(tria);
     return mesh;

@@ -92,8 +92,7 @@ namespace kessel::threed
 
   struct InflowProfile::Index
   {
-    bgi::rtree<std::pair<dealii::Point<3>, unsigned int>, bgi::linear<16>>
-      tree;
+    bgi::rtree<std::pair<dealii::Point<3>, unsigned int>, bgi::linear<16>> tree;
   };
 
 
@@ -133,7 +132,8 @@ namespace kessel::threed
           std::array<dealii::Tensor<1, 3>, 3> e;
           for (unsigned int i = 0; i < 3; ++i)
             e[i] = x[t[(i + 2) % 3]] - x[t[(i + 1) % 3]];
-          const double area = 0.5 * dealii::cross_product_3d(e[2], -e[1]).norm();
+          const double area =
+            0.5 * dealii::cross_product_3d(e[2], -e[1]).norm();
           for (unsigned int i = 0; i < 3; ++i)
             {
               rhs(t[i]) += area / 3.;
@@ -187,8 +187,8 @@ namespace kessel::threed
     , waveform(flow)
   {
     // The cap's faces in local vertex numbering.
-    const unsigned int                   nv = mesh.vertices_per_face;
-    std::map<unsigned int, unsigned int> local;
+    const unsigned int                     nv = mesh.vertices_per_face;
+    std::map<unsigned int, unsigned int>   local;
     std::vector<std::vector<unsigned int>> faces;
     for (unsigned int f = 0; f < mesh.n_boundary_faces(); ++f)
       if (mesh.boundary_face_id[f] == face_id)
@@ -196,7 +196,7 @@ namespace kessel::threed
           std::vector<unsigned int> face(nv);
           for (unsigned int i = 0; i < nv; ++i)
             {
-              const unsigned int g = mesh.boundary_faces[nv * f + i];
+              const unsigned int g   = mesh.boundary_faces[nv * f + i];
               const auto [it, added] = local.emplace(g, local.size());
               if (added)
                 vertices.push_back(mesh.points[g]);
@@ -254,10 +254,15 @@ namespace kessel::threed
                (0.5 * normal_of(t) * mean_normal);
       else
         for (const auto &f : faces)
-          for (const double s : {0.5 - 0.5 / std::sqrt(3.), 0.5 + 0.5 / std::sqrt(3.)})
-            for (const double r : {0.5 - 0.5 / std::sqrt(3.), 0.5 + 0.5 / std::sqrt(3.)})
+          for (const double s :
+               {0.5 - 0.5 / std::sqrt(3.), 0.5 + 0.5 / std::sqrt(3.)})
+            for (const double r :
+                 {0.5 - 0.5 / std::sqrt(3.), 0.5 + 0.5 / std::sqrt(3.)})
               {
-                const double w[4] = {(1 - s) * (1 - r), s * (1 - r), (1 - s) * r, s * r};
+                const double               w[4] = {(1 - s) * (1 - r),
+                                                   s * (1 - r),
+                                                   (1 - s) * r,
+                                                   s * r};
                 const dealii::Tensor<1, 3> xs =
                   (1 - r) * (vertices[f[1]] - vertices[f[0]]) +
                   r * (vertices[f[3]] - vertices[f[2]]);

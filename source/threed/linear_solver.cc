@@ -4,8 +4,9 @@
 #include <kessel/threed/linear_solver.h>
 
 #include <EpetraExt_MatrixMatrix.h>
-#include <cmath>
 #include <Epetra_CrsMatrix.h>
+
+#include <cmath>
 
 namespace kessel::threed
 {
@@ -145,7 +146,7 @@ namespace kessel::threed
   void
   BlockPreconditioner::set_scales(const std::vector<double> &s)
   {
-    scales = s;
+    scales               = s;
     const unsigned int k = scales.size();
     woodbury.reinit(k, k);
     if (k == 0)
@@ -201,7 +202,7 @@ namespace kessel::threed
                       const BlockVector            &b,
                       const LinearSolverParameters &parameters)
   {
-    dealii::SolverControl control(parameters.max_iterations,
+    dealii::SolverControl             control(parameters.max_iterations,
                                   parameters.tolerance * b.l2_norm(),
                                   false,
                                   false);

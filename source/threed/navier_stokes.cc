@@ -133,38 +133,40 @@ namespace kessel::threed
       , comm(mesh.triangulation->get_communicator())
       , out(log, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       , dof(*mesh.triangulation)
-      , timer(comm, out, dealii::TimerOutput::never,
+      , timer(comm,
+              out,
+              dealii::TimerOutput::never,
               dealii::TimerOutput::wall_times)
     {}
 
-    FlowMesh                             &mesh;
-    FlowParameters                        parameters;
-    MPI_Comm                              comm;
-    dealii::ConditionalOStream            out;
-    std::unique_ptr<dealii::Mapping<3>>   mapping;
-    std::unique_ptr<dealii::FESystem<3>>  fe;
+    FlowMesh                              &mesh;
+    FlowParameters                         parameters;
+    MPI_Comm                               comm;
+    dealii::ConditionalOStream             out;
+    std::unique_ptr<dealii::Mapping<3>>    mapping;
+    std::unique_ptr<dealii::FESystem<3>>   fe;
     std::unique_ptr<dealii::Quadrature<3>> quadrature;
     std::unique_ptr<dealii::Quadrature<2>> face_quadrature;
-    dealii::DoFHandler<3>                 dof;
-    std::vector<dealii::IndexSet>         owned, relevant;
-    dealii::AffineConstraints<double>     zero_constraints;
-    std::vector<std::vector<bool>>        velocity_modes;
-    BlockMatrix                           jacobian;
+    dealii::DoFHandler<3>                  dof;
+    std::vector<dealii::IndexSet>          owned, relevant;
+    dealii::AffineConstraints<double>      zero_constraints;
+    std::vector<std::vector<bool>>         velocity_modes;
+    BlockMatrix                            jacobian;
     BlockVector solution, old_solution, old_rate, rhs, increment;
     // Ghosted: u_{n+af} (velocity block), u_t at n+am, (u, p)_{n+1}.
-    BlockVector evaluation, rate, current;
-    std::vector<Cap>                      caps;
-    std::vector<std::string>              cap_names;
-    std::vector<unsigned int>             wall_ids;
-    unsigned int                          inlet_id = dealii::numbers::invalid_unsigned_int;
-    std::shared_ptr<InflowProfile>        inlet;
+    BlockVector               evaluation, rate, current;
+    std::vector<Cap>          caps;
+    std::vector<std::string>  cap_names;
+    std::vector<unsigned int> wall_ids;
+    unsigned int              inlet_id = dealii::numbers::invalid_unsigned_int;
+    std::shared_ptr<InflowProfile>                                 inlet;
     std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
-    BlockPreconditioner                   preconditioner;
-    dealii::TimerOutput                   timer;
-    double                                time = 0.;
-    unsigned int                          step = 0;
+    BlockPreconditioner                         preconditioner;
+    dealii::TimerOutput                         timer;
+    double                                      time = 0.;
+    unsigned int                                step = 0;
     std::vector<std::pair<double, std::string>> pvd_records;
-    unsigned int                          output_count = 0;
+    unsigned int                                output_count = 0;
   };
 
 
@@ -204,21 +206,21 @@ namespace kessel::threed
   NavierStokes::setup()
   {
     dealii::TimerOutput::Scope scope(d->timer, "setup");
-    const bool simplex = d->mesh.simplex;
+    const bool                 simplex = d->mesh.simplex;
     if (simplex)
       {
-        d->fe = std::make_unique<dealii::FESystem<3>>(
-          dealii::FE_SimplexP<3>(1), 4);
-        d->mapping = std::make_unique<dealii::MappingFE<3>>(
-          dealii::FE_SimplexP<3>(1));
-        d->quadrature = std::make_unique<dealii::QGaussSimplex<3>>(2);
+        d->fe =
+          std::make_unique<dealii::FESystem<3>>(dealii::FE_SimplexP<3>(1), 4);
+        d->mapping =
+          std::make_unique<dealii::MappingFE<3>>(dealii::FE_SimplexP<3>(1));
+        d->quadrature      = std::make_unique<dealii::QGaussSimplex<3>>(2);
         d->face_quadrature = std::make_unique<dealii::QGaussSimplex<2>>(2);
       }
     else
       {
         d->fe = std::make_unique<dealii::FESystem<3>>(dealii::FE_Q<3>(1), 4);
-        d->mapping = std::make_unique<dealii::MappingQ<3>>(1);
-        d->quadrature = std::make_unique<dealii::QGauss<3>>(2);
+        d->mapping         = std::make_unique<dealii::MappingQ<3>>(1);
+        d->quadrature      = std::make_unique<dealii::QGauss<3>>(2);
         d->face_quadrature = std::make_unique<dealii::QGauss<2>>(2);
       }
 
@@ -254,37 +256,53 @@ namespace kessel::threed
     d->relevant = relevant.split_by_block(per_block);
 
     const dealii::FEValuesExtractors::Vector velocities(0);
-    const dealii::ComponentMask velocity_mask = d->fe->component_mask(velocities);
+    const dealii::ComponentMask              velocity_mask =
+      d->fe->component_mask(velocities);
     d->zero_constraints.clear();
     d->zero_constraints.reinit(relevant);
     for (const unsigned int id : d->wall_ids)
       dealii::VectorTools::interpolate_boundary_values(
-        *d->mapping, d->dof, id, dealii::Functions::ZeroFunction<3>(4),
-        d->zero_constraints, velocity_mask);
+        *d->mapping,
+        d->dof,
+        id,
+        dealii::Functions::ZeroFunction<3>(4),
+        d->zero_constraints,
+        velocity_mask);
     dealii::VectorTools::interpolate_boundary_values(
-      *d->mapping, d->dof, d->inlet_id, dealii::Functions::ZeroFunction<3>(4),
-      d->zero_constraints, velocity_mask);
+      *d->mapping,
+      d->dof,
+      d->inlet_id,
+      dealii::Functions::ZeroFunction<3>(4),
+      d->zero_constraints,
+      velocity_mask);
     d->zero_constraints.close();
 
-    dealii::TrilinosWrappers::BlockSparsityPattern sp(d->owned, d->owned,
-                                                      d->relevant, d->comm);
+    dealii::TrilinosWrappers::BlockSparsityPattern sp(d->owned,
+                                                      d->owned,
+                                                      d->relevant,
+                                                      d->comm);
     dealii::DoFTools::make_sparsity_pattern(
-      d->dof, sp, d->zero_constraints, false,
+      d->dof,
+      sp,
+      d->zero_constraints,
+      false,
       dealii::Utilities::MPI::this_mpi_process(d->comm));
     sp.compress();
     d->jacobian.reinit(sp);
-    dealii::DoFTools::extract_constant_modes(d->dof, velocity_mask,
+    dealii::DoFTools::extract_constant_modes(d->dof,
+                                             velocity_mask,
                                              d->velocity_modes);
 
-    for (BlockVector *v : {&d->solution, &d->old_solution, &d->old_rate,
-                           &d->rhs, &d->increment})
+    for (BlockVector *v :
+         {&d->solution, &d->old_solution, &d->old_rate, &d->rhs, &d->increment})
       v->reinit(d->owned, d->comm);
     d->evaluation.reinit(d->owned, d->relevant, d->comm);
     d->rate.reinit(d->owned, d->relevant, d->comm);
     d->current.reinit(d->owned, d->relevant, d->comm);
 
     // Cap weights: int N n (velocity rows), int N (pressure rows).
-    dealii::FEFaceValues<3> face_values(*d->mapping, *d->fe,
+    dealii::FEFaceValues<3>              face_values(*d->mapping,
+                                        *d->fe,
                                         *d->face_quadrature,
                                         dealii::update_values |
                                           dealii::update_normal_vectors |
@@ -297,7 +315,7 @@ namespace kessel::threed
       }
     const unsigned int n_cell_dofs = d->fe->n_dofs_per_cell();
     std::vector<dealii::types::global_dof_index> dofs(n_cell_dofs);
-    dealii::Vector<double> local(n_cell_dofs);
+    dealii::Vector<double>                       local(n_cell_dofs);
     for (const auto &cell : d->dof.active_cell_iterators())
       if (cell->is_locally_owned())
         for (const unsigned int f : cell->face_indices())
@@ -343,8 +361,8 @@ namespace kessel::threed
     d->out << "3D mesh: " << d->mesh.triangulation->n_global_active_cells()
            << (simplex ? " tetrahedra, " : " hexahedra, ")
            << d->mesh.triangulation->n_vertices() << " vertices on rank 0, "
-           << d->dof.n_dofs() << " unknowns (" << per_block[0]
-           << " velocity, " << per_block[1] << " pressure) on "
+           << d->dof.n_dofs() << " unknowns (" << per_block[0] << " velocity, "
+           << per_block[1] << " pressure) on "
            << dealii::Utilities::MPI::n_mpi_processes(d->comm) << " rank(s)\n";
     set_boundary_values(0.);
     d->old_solution = d->solution;
@@ -356,7 +374,8 @@ namespace kessel::threed
   NavierStokes::set_boundary_values(const double t)
   {
     const dealii::FEValuesExtractors::Vector velocities(0);
-    const dealii::ComponentMask velocity_mask = d->fe->component_mask(velocities);
+    const dealii::ComponentMask              velocity_mask =
+      d->fe->component_mask(velocities);
     std::map<dealii::types::global_dof_index, double> values;
     d->inlet->set_time(t);
     dealii::VectorTools::interpolate_boundary_values(
@@ -364,8 +383,12 @@ namespace kessel::threed
     // No slip wins on the inlet rim.
     for (const unsigned int id : d->wall_ids)
       dealii::VectorTools::interpolate_boundary_values(
-        *d->mapping, d->dof, id, dealii::Functions::ZeroFunction<3>(4),
-        values, velocity_mask);
+        *d->mapping,
+        d->dof,
+        id,
+        dealii::Functions::ZeroFunction<3>(4),
+        values,
+        velocity_mask);
     for (const auto &[i, v] : values)
       if (d->solution.locally_owned_elements().is_element(i))
         d->solution(i) = v;
@@ -378,10 +401,9 @@ namespace kessel::threed
   NavierStokes::assemble(const bool with_matrix)
   {
     dealii::TimerOutput::Scope scope(d->timer, "assemble");
-    const auto  &p   = d->parameters;
+    const auto                &p = d->parameters;
     const double rho = p.density, mu = p.viscosity, dt = p.time_step;
-    const double alpha_m =
-      (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
+    const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
     const double alpha_f = 1. / (1. + p.rho_infinity);
     const double gamma   = 0.5 + alpha_m - alpha_f;
     const double cm      = alpha_m / (gamma * dt); // d(u_t,n+am)/du_{n+1}
@@ -390,19 +412,19 @@ namespace kessel::threed
     const unsigned int n = d->fe->n_dofs_per_cell();
     const unsigned int nv = n / 4;
 
-    dealii::FEValues<3> fe_values(*d->mapping,
+    dealii::FEValues<3>                      fe_values(*d->mapping,
                                   *d->fe,
                                   *d->quadrature,
                                   dealii::update_values |
                                     dealii::update_gradients |
                                     dealii::update_JxW_values |
                                     dealii::update_inverse_jacobians);
-    const unsigned int nq = fe_values.n_quadrature_points;
+    const unsigned int                       nq = fe_values.n_quadrature_points;
     const dealii::FEValuesExtractors::Vector velocities(0);
     const dealii::FEValuesExtractors::Scalar pressure(3);
-    std::vector<dealii::Tensor<1, 3>> u(nq), u_t(nq), grad_p(nq);
-    std::vector<dealii::Tensor<2, 3>> grad_u(nq);
-    std::vector<double>               p_values(nq), div_new(nq);
+    std::vector<dealii::Tensor<1, 3>>        u(nq), u_t(nq), grad_p(nq);
+    std::vector<dealii::Tensor<2, 3>>        grad_u(nq);
+    std::vector<double>                      p_values(nq), div_new(nq);
     // dof[a][c]: the cell dof of component c at node a (FESystem of four
     // equal scalar elements).
     std::vector<std::array<unsigned int, 4>> dof(nv);
@@ -411,10 +433,10 @@ namespace kessel::threed
         const auto [c, a] = d->fe->system_to_component_index(i);
         dof[a][c]         = i;
       }
-    std::vector<double>               phi(nv), u_grad_phi(nv);
-    std::vector<dealii::Tensor<1, 3>> grad_phi(nv);
-    dealii::FullMatrix<double>        cell_matrix(n, n);
-    dealii::Vector<double>            cell_rhs(n);
+    std::vector<double>                          phi(nv), u_grad_phi(nv);
+    std::vector<dealii::Tensor<1, 3>>            grad_phi(nv);
+    dealii::FullMatrix<double>                   cell_matrix(n, n);
+    dealii::Vector<double>                       cell_rhs(n);
     std::vector<dealii::types::global_dof_index> dofs(n);
 
     if (with_matrix)
@@ -438,7 +460,7 @@ namespace kessel::threed
                 element_metric(fe_values.inverse_jacobian(q), simplex);
               const double tau_m =
                 tau_momentum(g, u[q], rho, mu, dt, p.c_inverse, p.c_time);
-              const double tau_c = tau_continuity(g, tau_m);
+              const double               tau_c = tau_continuity(g, tau_m);
               const dealii::Tensor<1, 3> inertia =
                 rho * (u_t[q] + grad_u[q] * u[q]);
               const dealii::Tensor<1, 3> r_m   = inertia + grad_p[q];
@@ -476,18 +498,20 @@ namespace kessel::threed
                     {
                       // d r_M/d u_{n+1}: diagonal part and the part
                       // rho cf phi_b grad u.
-                      const double diag = rho * (cm * phi[b] + cf * u_grad_phi[b]);
+                      const double diag =
+                        rho * (cm * phi[b] + cf * u_grad_phi[b]);
                       const double grad_dot = grad_phi[a] * grad_phi[b];
                       for (unsigned int c = 0; c < 3; ++c)
                         {
                           const unsigned int i = dof[a][c];
                           for (unsigned int e = 0; e < 3; ++e)
                             {
-                              double v = w_a * rho * cf * phi[b] * grad_u[q][c][e] +
-                                         cf * mu * grad_phi[a][e] * grad_phi[b][c] +
-                                         tau_m * rho * cf * phi[b] *
-                                           grad_phi[a][e] * r_m[c] +
-                                         tau_c * cf * grad_phi[a][c] * grad_phi[b][e];
+                              double v =
+                                w_a * rho * cf * phi[b] * grad_u[q][c][e] +
+                                cf * mu * grad_phi[a][e] * grad_phi[b][c] +
+                                tau_m * rho * cf * phi[b] * grad_phi[a][e] *
+                                  r_m[c] +
+                                tau_c * cf * grad_phi[a][c] * grad_phi[b][e];
                               if (c == e)
                                 v += w_a * diag + cf * mu * grad_dot;
                               cell_matrix(i, dof[b][e]) += v * JxW;
@@ -511,7 +535,8 @@ namespace kessel::threed
                                       rho * cf * phi[b] * dr_e)) *
                             JxW;
                         }
-                      cell_matrix(dof[a][3], dof[b][3]) += tau_m * grad_dot * JxW;
+                      cell_matrix(dof[a][3], dof[b][3]) +=
+                        tau_m * grad_dot * JxW;
                     }
                 }
             }
@@ -546,12 +571,12 @@ namespace kessel::threed
   NavierStokes::advance()
   {
     dealii::Timer wall;
-    const auto   &p       = d->parameters;
-    const double  dt      = p.time_step;
-    const double  alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
-    const double  alpha_f = 1. / (1. + p.rho_infinity);
-    const double  gamma   = 0.5 + alpha_m - alpha_f;
-    const double  t_new   = d->time + dt;
+    const auto   &p      = d->parameters;
+    const double  dt     = p.time_step;
+    const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
+    const double alpha_f = 1. / (1. + p.rho_infinity);
+    const double gamma   = 0.5 + alpha_m - alpha_f;
+    const double t_new   = d->time + dt;
 
     StepReport report;
     report.step = d->step + 1;
@@ -585,7 +610,7 @@ namespace kessel::threed
         level.sadd(1. - alpha_f, alpha_f, d->solution);
         d->evaluation = level;
         d->current    = d->solution;
-        level = d->old_rate;
+        level         = d->old_rate;
         level.sadd(1. - alpha_m, alpha_m, rate_new);
         d->rate = level;
 
@@ -623,13 +648,16 @@ namespace kessel::threed
 
         {
           dealii::TimerOutput::Scope scope(d->timer, "preconditioner");
-          if (it == 0 || p.linear.every_iteration || !d->preconditioner.initialized())
-            d->preconditioner.initialize(d->jacobian, d->velocity_modes, couplings);
+          if (it == 0 || p.linear.every_iteration ||
+              !d->preconditioner.initialized())
+            d->preconditioner.initialize(d->jacobian,
+                                         d->velocity_modes,
+                                         couplings);
           d->preconditioner.set_scales(scales);
         }
         {
           dealii::TimerOutput::Scope scope(d->timer, "linear solve");
-          const SystemOperator op(d->jacobian, couplings, scales);
+          const SystemOperator       op(d->jacobian, couplings, scales);
           report.linear_iterations += solve_linear_system(
             op, d->preconditioner, d->increment, d->rhs, p.linear);
         }
@@ -660,7 +688,8 @@ namespace kessel::threed
         else
           inflow += std::abs(q);
       }
-    report.relative_mass_balance = safe_ratio(std::abs(report.mass_balance), inflow);
+    report.relative_mass_balance =
+      safe_ratio(std::abs(report.mass_balance), inflow);
     return report;
   }
 
@@ -718,8 +747,8 @@ namespace kessel::threed
   {
     d->current = d->old_solution;
     dealii::Utilities::MPI::RemotePointEvaluation<3> cache;
-    return dealii::VectorTools::point_values<4>(*d->mapping, d->dof,
-                                                d->current, points, cache);
+    return dealii::VectorTools::point_values<4>(
+      *d->mapping, d->dof, d->current, points, cache);
   }
 
 
@@ -744,16 +773,23 @@ namespace kessel::threed
   NavierStokes::write_fields(const std::string &directory)
   {
     dealii::TimerOutput::Scope scope(d->timer, "output");
-    d->evaluation = d->old_solution;
-    std::vector<std::string> names = {"velocity", "velocity", "velocity",
+    d->evaluation                  = d->old_solution;
+    std::vector<std::string> names = {"velocity",
+                                      "velocity",
+                                      "velocity",
                                       "pressure"};
-    std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation>
-      interpretation(3, dealii::DataComponentInterpretation::component_is_part_of_vector);
-    interpretation.push_back(dealii::DataComponentInterpretation::component_is_scalar);
+    std::vector<
+      dealii::DataComponentInterpretation::DataComponentInterpretation>
+      interpretation(
+        3, dealii::DataComponentInterpretation::component_is_part_of_vector);
+    interpretation.push_back(
+      dealii::DataComponentInterpretation::component_is_scalar);
     dealii::DataOut<3> data_out;
     data_out.attach_dof_handler(d->dof);
-    data_out.add_data_vector(d->evaluation, names,
-                             dealii::DataOut<3>::type_dof_data, interpretation);
+    data_out.add_data_vector(d->evaluation,
+                             names,
+                             dealii::DataOut<3>::type_dof_data,
+                             interpretation);
     dealii::Vector<float> subdomain(d->mesh.triangulation->n_active_cells());
     subdomain = dealii::Utilities::MPI::this_mpi_process(d->comm);
     data_out.add_data_vector(subdomain, "rank");

@@ -8,8 +8,11 @@
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 
+#include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 /// The 3D run a parameter text describes (in the syntax of a .prm file).
@@ -32,6 +35,59 @@ root_out()
   return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0 ?
            std::cout :
            sink;
+}
+
+/// A steady Poiseuille case in the built-in cylinder (R = 0.5, L = 4 in
+/// length units of cm times length_unit).
+struct Case
+{
+  std::string mesh;
+  double      length_unit; // cm or m per cm
+  double      density, viscosity, flow, resistance;
+  /// Newton's absolute residual floor (momentum rows are forces).
+  double absolute_tolerance;
+};
+
+/// Relative error of the steady pressure drop and the largest relative
+/// mass imbalance over the steps.
+inline std::pair<double, double>
+pressure_drop_error(const Case &c)
+{
+  const double       R = 0.5 * c.length_unit, L = 4. * c.length_unit;
+  std::ostringstream prm;
+  prm << std::setprecision(16) << "set Model = navier-stokes\n"
+      << "subsection Built-in model\n set Radius = " << R
+      << "\n set Length = " << L << "\nend\n"
+      << "subsection Meshing\n set Edge size = " << 0.25 * c.length_unit
+      << "\n set Elements per circle = 16\nend\n"
+      << "subsection Navier-Stokes\n"
+      << " set Density = " << c.density << "\n set Viscosity = " << c.viscosity
+      << "\n set Time step = 1\n set rho_infinity = 0\n"
+      << " set Outlet conditions = outlet: RESISTANCE " << c.resistance
+      << "\n subsection Mesh\n  " << c.mesh << "\n end\n"
+      << " subsection Inflow\n  set Steady flow = " << c.flow << "\n end\n"
+      << " subsection Nonlinear solver\n  set Relative residual tolerance = "
+         "1e-8\n  set Absolute residual tolerance = "
+      << c.absolute_tolerance << "\n  set Increment tolerance = 1e-8\n end\n"
+      << " subsection Linear solver\n  set Tolerance = 1e-8\n end\nend\n";
+  const auto    run = parse_run(prm.str());
+  std::ofstream sink;
+  auto          simulation = run.make_simulation(MPI_COMM_WORLD, sink);
+  auto         &solver     = *simulation->solver;
+  double        drop = 0., imbalance = 0.;
+  for (unsigned int step = 0; step < 20; ++step)
+    {
+      const auto report = solver.advance();
+      AssertThrow(report.converged, dealii::ExcMessage("no convergence"));
+      imbalance         = std::max(imbalance, report.relative_mass_balance);
+      const auto   p    = solver.cap_pressures();
+      const double next = p[0] - p[1]; // inlet, outlet
+      if (std::abs(next - drop) < 1e-7 * std::abs(next))
+        break;
+      drop = next;
+    }
+  const double exact = 8. * c.viscosity * L * c.flow / (M_PI * std::pow(R, 4));
+  return {(drop - exact) / exact, imbalance};
 }
 
 #endif

@@ -49,11 +49,11 @@ namespace kessel::apps
     unsigned int           n_steps = 10;
     std::string            inlet_name;
     std::string            inflow_file;
-    double                 steady_inflow = 1.;
+    double                 steady_inflow              = 1.;
     bool                   inflow_positive_into_model = true;
-    std::string            profile = "parabolic";
-    bool                   fourier = false;
-    unsigned int           fourier_modes = 10;
+    std::string            profile                    = "parabolic";
+    bool                   fourier                    = false;
+    unsigned int           fourier_modes              = 10;
     std::string            outlet_conditions;
     unsigned int           output_every = 0;
   };

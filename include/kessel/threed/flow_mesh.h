@@ -23,10 +23,10 @@ namespace kessel::threed
    */
   struct MeshSource
   {
-    std::string source = "cylinder";
-    std::string surface_file;
-    std::string face_names;
-    unsigned int hex_refinements = 1;
+    std::string              source = "cylinder";
+    std::string              surface_file;
+    std::string              face_names;
+    unsigned int             hex_refinements = 1;
     network::BuiltinGeometry geometry;
     network::MeshingOptions  meshing;
 

@@ -118,7 +118,7 @@ namespace kessel::threed
     ProfileType                                    type;
     FlowWaveform                                   waveform;
     dealii::Tensor<1, 3>                           mean_normal;
-    double                                         cap_area = 0.;
+    double                                         cap_area  = 0.;
     double                                         tolerance = 0.;
   };
 } // namespace kessel::threed

@@ -24,10 +24,10 @@ namespace kessel::threed
   struct FlowParameters
   {
     double density = 1.06, viscosity = 0.04;
-    double time_step = 1e-3;
+    double time_step    = 1e-3;
     double rho_infinity = 0.5;
     /// Stabilisation constants of tau_M (C_I for linear elements, C_t).
-    double c_inverse = 36., c_time = 4.;
+    double       c_inverse = 36., c_time = 4.;
     unsigned int max_newton_iterations = 10;
     double       residual_tolerance = 1e-6, absolute_tolerance = 1e-10;
     double       increment_tolerance = 1e-6;
@@ -42,8 +42,8 @@ namespace kessel::threed
   /// One time step as the solver reports it.
   struct StepReport
   {
-    unsigned int step = 0;
-    double       time = 0.;
+    unsigned int step              = 0;
+    double       time              = 0.;
     unsigned int newton_iterations = 0, linear_iterations = 0;
     double       momentum_residual = 0., continuity_residual = 0.;
     double       relative_residual = 0., relative_increment = 0.;
@@ -75,8 +75,9 @@ namespace kessel::threed
   class NavierStokes
   {
   public:
-    NavierStokes(FlowMesh &mesh, const FlowParameters &parameters,
-                 std::ostream &log);
+    NavierStokes(FlowMesh             &mesh,
+                 const FlowParameters &parameters,
+                 std::ostream         &log);
     ~NavierStokes();
 
     /// The inlet cap and its profile (before setup()).
@@ -85,7 +86,7 @@ namespace kessel::threed
 
     /// The outlet model of cap @p face_id (before setup()).
     void
-    set_outlet(unsigned int face_id,
+    set_outlet(unsigned int                           face_id,
                std::shared_ptr<coupling::OutletModel> model);
 
     /// Distributes dofs, builds matrices, cap vectors; u = 0, p = 0.

@@ -27,8 +27,10 @@ namespace kessel::threed
         for (unsigned int k = 0; k < 3; ++k)
           for (unsigned int l = 0; l < 3; ++l)
             {
-              const double c = simplex ? (k == l ? 2. : 1.) : (k == l ? 1. : 0.);
-              g[i][j] += s * inverse_jacobian[k][i] * c * inverse_jacobian[l][j];
+              const double c =
+                simplex ? (k == l ? 2. : 1.) : (k == l ? 1. : 0.);
+              g[i][j] +=
+                s * inverse_jacobian[k][i] * c * inverse_jacobian[l][j];
             }
     return g;
   }
@@ -45,9 +47,9 @@ namespace kessel::threed
                const double                c_time)
   {
     const double nu = viscosity / density;
-    return 1. / (density * std::sqrt(c_time / (dt * dt) + u * (g * u) +
-                                     c_inverse * nu * nu *
-                                       dealii::scalar_product(g, g)));
+    return 1. / (density *
+                 std::sqrt(c_time / (dt * dt) + u * (g * u) +
+                           c_inverse * nu * nu * dealii::scalar_product(g, g)));
   }
 
   /// tau_C = 1 / (tau_M tr G) (g/(cm s), a viscosity).
