@@ -17,3 +17,6 @@ add_test(NAME cli/failed_runs_keep_results
 add_test(NAME cli/mesh_and_network
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_and_network.sh
           $<TARGET_FILE:kessel-bin>)
+add_test(NAME cli/example_3d
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_3d.sh
+          $<TARGET_FILE:kessel-bin>)

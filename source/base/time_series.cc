@@ -190,6 +190,14 @@ namespace kessel::base
         t.push_back(a);
         v.push_back(b);
       }
+    // svFSI's .flow files start with `n_points n_modes`: a first row of
+    // two integers whose first is the number of rows that follow.
+    if (t.size() > 2 && t[0] == t.size() - 1 && t[0] == std::floor(t[0]) &&
+        v[0] == std::floor(v[0]) && t[1] < t[0])
+      {
+        t.erase(t.begin());
+        v.erase(v.begin());
+      }
     return t.size() == 1 ? TimeSeries(v[0]) : TimeSeries(t, v, filename);
   }
 } // namespace kessel::base

@@ -71,7 +71,8 @@ namespace kessel::base
   };
   /**
    * Reads a two-column table `t value` per line (SimVascular's `.flow`
-   * files; '#' starts a comment) into a periodic TimeSeries; throws naming
+   * files; '#' starts a comment; svFSI's header row `n_points n_modes` is
+   * skipped) into a periodic TimeSeries; throws naming
    * the file and line for anything else.
    */
   TimeSeries
