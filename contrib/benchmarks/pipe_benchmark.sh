@@ -4,14 +4,17 @@
 # ../shared/data/svfsi-pipe-rcr, its inflow, R = Rp + Rd = 1333 dyn s/cm^5)
 # and at about 30k nodes (the built-in cylinder, R = 1 cm, L = 30 cm, same
 # flow), dt = 0.005 s as svFSI runs the pipe; 20 steps from rest on 1 and 2
-# ranks. Prints seconds per step, Newton and GMRES iterations per step and
-# the peak memory per rank.
+# ranks, Newton with the tangent of every iteration (or TANGENT). Prints
+# seconds per step, Newton and GMRES iterations per step (the first step,
+# from rest, left out) and the peak memory of the largest process.
 #
 #   sh contrib/benchmarks/pipe_benchmark.sh [build/kessel] [../shared/data]
 set -e
 kessel=$(realpath "${1:-build/kessel}")
 data=$(realpath "${2:-../shared/data}")
 steps=${STEPS:-20}
+# TANGENT="once per step" benchmarks modified Newton.
+tangent=${TANGENT:-every iteration}
 work=$(mktemp -d)
 cd "$work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
@@ -25,7 +28,7 @@ subsection Built-in model
   set Length = 30
 end
 subsection Meshing
-  set Edge size = 0.17
+  set Edge size = 0.145
   set Elements per circle = 36
 end
 subsection Navier-Stokes
@@ -41,6 +44,7 @@ subsection Navier-Stokes
     set Inflow positive into model = false
   end
   subsection Nonlinear solver
+    set Tangent = $tangent
     set Relative residual tolerance = 1e-3
     set Increment tolerance = 1e-3
   end
@@ -54,7 +58,7 @@ PRM
 write_prm small "set Source = $data/svfsi-pipe-rcr/mesh-complete" lumen_outlet lumen_inlet
 write_prm large "set Source = cylinder" outlet inlet
 
-printf '%-6s %5s %9s %8s %8s %8s %10s\n' case ranks nodes s/step Newton GMRES MiB/rank
+printf '%-6s %5s %9s %8s %8s %8s %10s\n' case ranks nodes s/step Newton GMRES peak-MiB
 for case in small large; do
   for np in 1 2; do
     if [ "$np" = 1 ]; then run=""; else run="mpirun --oversubscribe -np 2"; fi
@@ -62,7 +66,7 @@ for case in small large; do
     awk -v np=$np -v c=$case -v mem=$(tail -1 mem.txt) '
       /^3D mesh:/ { for (i = 1; i <= NF; ++i) if ($i == "unknowns") u = $(i-1) }
       /^ +[0-9]+ +[0-9.e-]+ +[0-9]+ +[0-9]+ / && $1 > 1 { n++; newton += $3; gmres += $4; wall += $NF }
-      END { printf "%-6s %5d %9d %8.3f %8.2f %8.1f %10.0f\n", c, np, u / 4, wall / n, newton / n, gmres / n, mem / 1024 / (np == 1 ? 1 : 1) }' log.txt
+      END { printf "%-6s %5d %9d %8.3f %8.2f %8.1f %10.0f\n", c, np, u / 4, wall / n, newton / n, gmres / n, mem / 1024 }' log.txt
   done
 done
 rm -rf "$work"

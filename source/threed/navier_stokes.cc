@@ -70,6 +70,15 @@ namespace kessel::threed
                       dealii::Patterns::Double(0.),
                       "... or below this absolute value (momentum rows in "
                       "dyn, continuity rows in cm^3/s) ...");
+    prm.declare_entry("Tangent",
+                      "once per step",
+                      dealii::Patterns::Selection(
+                        "every iteration|once per step"),
+                      "Newton matrix: reassembled at every iteration (Newton) "
+                      "or assembled at the predictor and reused by the "
+                      "step's further iterations (modified Newton, refreshed "
+                      "when an iteration reduces the residual less than "
+                      "tenfold; each iteration is cheaper).");
     prm.declare_entry("Increment tolerance",
                       "1e-6",
                       dealii::Patterns::Double(0.),
@@ -99,6 +108,7 @@ namespace kessel::threed
     residual_tolerance    = prm.get_double("Relative residual tolerance");
     absolute_tolerance    = prm.get_double("Absolute residual tolerance");
     increment_tolerance   = prm.get_double("Increment tolerance");
+    reuse_tangent         = prm.get("Tangent") == "once per step";
     prm.leave_subsection();
     linear.parse_parameters(prm);
   }
@@ -412,19 +422,15 @@ namespace kessel::threed
     const unsigned int n = d->fe->n_dofs_per_cell();
     const unsigned int nv = n / 4;
 
-    dealii::FEValues<3>                      fe_values(*d->mapping,
+    dealii::FEValues<3>    fe_values(*d->mapping,
                                   *d->fe,
                                   *d->quadrature,
                                   dealii::update_values |
                                     dealii::update_gradients |
                                     dealii::update_JxW_values |
                                     dealii::update_inverse_jacobians);
-    const unsigned int                       nq = fe_values.n_quadrature_points;
-    const dealii::FEValuesExtractors::Vector velocities(0);
-    const dealii::FEValuesExtractors::Scalar pressure(3);
-    std::vector<dealii::Tensor<1, 3>>        u(nq), u_t(nq), grad_p(nq);
-    std::vector<dealii::Tensor<2, 3>>        grad_u(nq);
-    std::vector<double>                      p_values(nq), div_new(nq);
+    const unsigned int     nq = fe_values.n_quadrature_points;
+    dealii::Vector<double> local_evaluation(n), local_current(n), local_rate(n);
     // dof[a][c]: the cell dof of component c at node a (FESystem of four
     // equal scalar elements).
     std::vector<std::array<unsigned int, 4>> dof(nv);
@@ -446,34 +452,47 @@ namespace kessel::threed
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
-          fe_values[velocities].get_function_values(d->evaluation, u);
-          fe_values[velocities].get_function_gradients(d->evaluation, grad_u);
-          fe_values[velocities].get_function_values(d->rate, u_t);
-          fe_values[velocities].get_function_divergences(d->current, div_new);
-          fe_values[pressure].get_function_values(d->current, p_values);
-          fe_values[pressure].get_function_gradients(d->current, grad_p);
+          // Local values of the three states, read once (each access of
+          // a Trilinos vector is a map lookup).
+          cell->get_dof_values(d->evaluation, local_evaluation);
+          cell->get_dof_values(d->current, local_current);
+          cell->get_dof_values(d->rate, local_rate);
           cell_matrix = 0.;
           cell_rhs    = 0.;
           for (unsigned int q = 0; q < nq; ++q)
             {
+              // Shape functions and the states at this point.
+              dealii::Tensor<1, 3> u, u_t, grad_p;
+              dealii::Tensor<2, 3> grad_u;
+              double               p_value = 0., div_new = 0.;
+              for (unsigned int a = 0; a < nv; ++a)
+                {
+                  phi[a]      = fe_values.shape_value(dof[a][0], q);
+                  grad_phi[a] = fe_values.shape_grad(dof[a][0], q);
+                  for (unsigned int c = 0; c < 3; ++c)
+                    {
+                      const unsigned int i = dof[a][c];
+                      u[c] += phi[a] * local_evaluation(i);
+                      u_t[c] += phi[a] * local_rate(i);
+                      grad_u[c] += local_evaluation(i) * grad_phi[a];
+                      div_new += local_current(i) * grad_phi[a][c];
+                    }
+                  p_value += phi[a] * local_current(dof[a][3]);
+                  grad_p += local_current(dof[a][3]) * grad_phi[a];
+                }
+              for (unsigned int a = 0; a < nv; ++a)
+                u_grad_phi[a] = u * grad_phi[a];
               const auto g =
                 element_metric(fe_values.inverse_jacobian(q), simplex);
               const double tau_m =
-                tau_momentum(g, u[q], rho, mu, dt, p.c_inverse, p.c_time);
-              const double               tau_c = tau_continuity(g, tau_m);
-              const dealii::Tensor<1, 3> inertia =
-                rho * (u_t[q] + grad_u[q] * u[q]);
-              const dealii::Tensor<1, 3> r_m   = inertia + grad_p[q];
-              const double               div_u = dealii::trace(grad_u[q]);
+                tau_momentum(g, u, rho, mu, dt, p.c_inverse, p.c_time);
+              const double               tau_c   = tau_continuity(g, tau_m);
+              const dealii::Tensor<1, 3> inertia = rho * (u_t + grad_u * u);
+              const dealii::Tensor<1, 3> r_m     = inertia + grad_p;
+              const double               div_u   = dealii::trace(grad_u);
               const dealii::Tensor<2, 3> strain =
-                grad_u[q] + dealii::transpose(grad_u[q]);
+                grad_u + dealii::transpose(grad_u);
               const double JxW = fe_values.JxW(q);
-              for (unsigned int a = 0; a < nv; ++a)
-                {
-                  phi[a]        = fe_values.shape_value(dof[a][0], q);
-                  grad_phi[a]   = fe_values.shape_grad(dof[a][0], q);
-                  u_grad_phi[a] = u[q] * grad_phi[a];
-                }
               // Residual R (the right-hand side is -R). Continuity at
               // t_{n+1}, so that the cap flows balance at every step.
               for (unsigned int a = 0; a < nv; ++a)
@@ -482,61 +501,65 @@ namespace kessel::threed
                   for (unsigned int c = 0; c < 3; ++c)
                     cell_rhs(dof[a][c]) -=
                       (phi[a] * inertia[c] + mu * (strain[c] * grad_phi[a]) -
-                       p_values[q] * grad_phi[a][c] + supg * r_m[c] +
+                       p_value * grad_phi[a][c] + supg * r_m[c] +
                        tau_c * grad_phi[a][c] * div_u) *
                       JxW;
                   cell_rhs(dof[a][3]) -=
-                    (phi[a] * div_new[q] + tau_m * (grad_phi[a] * r_m)) * JxW;
+                    (phi[a] * div_new + tau_m * (grad_phi[a] * r_m)) * JxW;
                 }
               if (!with_matrix)
                 continue;
+              // The tangent, with JxW folded into per-point factors. For
+              // the velocity block (a, c) x (b, e):
+              //   w_a phi_b rho cf du_c/dx_e + cf mu (dphi_b/dx_c dphi_a/dx_e
+              //   + delta_ce grad phi_a . grad phi_b) + tau_M rho cf phi_b
+              //   r_M,c dphi_a/dx_e + tau_C cf dphi_a/dx_c dphi_b/dx_e
+              //   + delta_ce w_a rho (cm phi_b + cf u . grad phi_b),
+              // w_a = phi_a + tau_M rho u . grad phi_a (Galerkin + SUPG).
+              const dealii::Tensor<2, 3> k_conv = (rho * cf * JxW) * grad_u;
+              const dealii::Tensor<1, 3> r_supg =
+                (tau_m * rho * cf * JxW) * r_m;
+              const double c_visc = cf * mu * JxW, c_lsic = tau_c * cf * JxW;
+              const double c_pspg = tau_m * JxW;
               for (unsigned int a = 0; a < nv; ++a)
                 {
-                  // Test-side factors: Galerkin + SUPG weight of r_M.
-                  const double w_a = phi[a] + tau_m * rho * u_grad_phi[a];
+                  const auto  &ga     = grad_phi[a];
+                  const double w_a    = phi[a] + tau_m * rho * u_grad_phi[a];
+                  const double supg_a = tau_m * rho * u_grad_phi[a] * JxW;
+                  const dealii::Tensor<1, 3> lsic_a = c_lsic * ga;
+                  // PSPG row: tau_M rho cf sum_c dphi_a/dx_c du_c/dx_e.
+                  const dealii::Tensor<1, 3> pspg_a =
+                    (tau_m * rho * cf * JxW) * (ga * grad_u);
                   for (unsigned int b = 0; b < nv; ++b)
                     {
-                      // d r_M/d u_{n+1}: diagonal part and the part
-                      // rho cf phi_b grad u.
+                      const auto  &gb = grad_phi[b];
                       const double diag =
                         rho * (cm * phi[b] + cf * u_grad_phi[b]);
-                      const double grad_dot = grad_phi[a] * grad_phi[b];
+                      const double grad_dot = ga * gb;
+                      const double s_conv   = w_a * phi[b];
+                      const double s_diag =
+                        w_a * diag * JxW + c_visc * grad_dot;
+                      const dealii::Tensor<1, 3> x =
+                        c_visc * gb + phi[b] * r_supg;
                       for (unsigned int c = 0; c < 3; ++c)
                         {
                           const unsigned int i = dof[a][c];
                           for (unsigned int e = 0; e < 3; ++e)
-                            {
-                              double v =
-                                w_a * rho * cf * phi[b] * grad_u[q][c][e] +
-                                cf * mu * grad_phi[a][e] * grad_phi[b][c] +
-                                tau_m * rho * cf * phi[b] * grad_phi[a][e] *
-                                  r_m[c] +
-                                tau_c * cf * grad_phi[a][c] * grad_phi[b][e];
-                              if (c == e)
-                                v += w_a * diag + cf * mu * grad_dot;
-                              cell_matrix(i, dof[b][e]) += v * JxW;
-                            }
-                          // Pressure column.
+                            cell_matrix(i, dof[b][e]) += s_conv * k_conv[c][e] +
+                                                         x[c] * ga[e] +
+                                                         lsic_a[c] * gb[e];
+                          cell_matrix(i, dof[b][c]) += s_diag;
                           cell_matrix(i, dof[b][3]) +=
-                            (-phi[b] * grad_phi[a][c] +
-                             tau_m * rho * u_grad_phi[a] * grad_phi[b][c]) *
-                            JxW;
+                            -phi[b] * JxW * ga[c] + supg_a * gb[c];
                         }
                       // Continuity row: Galerkin at n+1, PSPG at the
                       // intermediate levels.
+                      const unsigned int i = dof[a][3];
                       for (unsigned int e = 0; e < 3; ++e)
-                        {
-                          double dr_e = 0.;
-                          for (unsigned int c = 0; c < 3; ++c)
-                            dr_e += grad_phi[a][c] * grad_u[q][c][e];
-                          cell_matrix(dof[a][3], dof[b][e]) +=
-                            (phi[a] * grad_phi[b][e] +
-                             tau_m * (grad_phi[a][e] * diag +
-                                      rho * cf * phi[b] * dr_e)) *
-                            JxW;
-                        }
-                      cell_matrix(dof[a][3], dof[b][3]) +=
-                        tau_m * grad_dot * JxW;
+                        cell_matrix(i, dof[b][e]) += phi[a] * JxW * gb[e] +
+                                                     c_pspg * diag * ga[e] +
+                                                     phi[b] * pspg_a[e];
+                      cell_matrix(i, dof[b][3]) += c_pspg * grad_dot;
                     }
                 }
             }
@@ -598,7 +621,7 @@ namespace kessel::threed
     for (const auto &cap : d->caps)
       if (cap.outlet)
         couplings.push_back(cap.coupling);
-    double momentum0 = 0., continuity0 = 0.;
+    double momentum0 = 0., continuity0 = 0., previous_relative_residual = 1.;
     for (unsigned int it = 0;; ++it)
       {
         // u_t at n+1 from the generalised-alpha update, then the
@@ -614,15 +637,21 @@ namespace kessel::threed
         level.sadd(1. - alpha_m, alpha_m, rate_new);
         d->rate = level;
 
-        assemble(true);
-        scales.clear();
-        for (const auto &cap : d->caps)
-          if (cap.outlet)
-            {
-              const double q = cap.weights.block(0) * d->solution.block(0);
-              d->rhs.block(0).add(-cap.outlet->pressure(q), cap.coupling);
-              scales.push_back(cap.outlet->dpressure_dflow(q));
-            }
+        // Residual (and tangent) with the outlet tractions P_k(Q_k) and
+        // their rank-one derivatives.
+        const auto assemble_system = [&](const bool with_matrix) {
+          assemble(with_matrix);
+          scales.clear();
+          for (const auto &cap : d->caps)
+            if (cap.outlet)
+              {
+                const double q = cap.weights.block(0) * d->solution.block(0);
+                d->rhs.block(0).add(-cap.outlet->pressure(q), cap.coupling);
+                scales.push_back(cap.outlet->dpressure_dflow(q));
+              }
+        };
+        bool fresh_tangent = it == 0 || !p.reuse_tangent;
+        assemble_system(fresh_tangent);
         report.momentum_residual   = d->rhs.block(0).l2_norm();
         report.continuity_residual = d->rhs.block(1).l2_norm();
         if (it == 0)
@@ -645,10 +674,22 @@ namespace kessel::threed
           }
         if (it == p.max_newton_iterations)
           break;
+        // Modified Newton: a fresh tangent when the last iteration reduced
+        // the residual less than tenfold.
+        if (!fresh_tangent &&
+            report.relative_residual > 0.1 * previous_relative_residual)
+          {
+            assemble_system(true);
+            fresh_tangent = true;
+          }
+        previous_relative_residual = report.relative_residual;
 
         {
           dealii::TimerOutput::Scope scope(d->timer, "preconditioner");
+          // Once per step, at every iteration if asked, and with every
+          // refreshed tangent of modified Newton.
           if (it == 0 || p.linear.every_iteration ||
+              (p.reuse_tangent && fresh_tangent) ||
               !d->preconditioner.initialized())
             d->preconditioner.initialize(d->jacobian,
                                          d->velocity_modes,

@@ -66,7 +66,8 @@ pressure_drop_error(const Case &c)
       << " set Outlet conditions = outlet: RESISTANCE " << c.resistance
       << "\n subsection Mesh\n  " << c.mesh << "\n end\n"
       << " subsection Inflow\n  set Steady flow = " << c.flow << "\n end\n"
-      << " subsection Nonlinear solver\n  set Relative residual tolerance = "
+      << " subsection Nonlinear solver\n  set Tangent = every iteration\n"
+         "  set Relative residual tolerance = "
          "1e-8\n  set Absolute residual tolerance = "
       << c.absolute_tolerance << "\n  set Increment tolerance = 1e-8\n end\n"
       << " subsection Linear solver\n  set Tolerance = 1e-8\n end\nend\n";

@@ -6,6 +6,8 @@
 // 0.075, 0.125, 0.175 s of the third cycle against the analytic Womersley
 // solution (Bessel functions of complex argument by their power series,
 // independent of the solver's cap problem), within 5 % of the analytic peak.
+// An argument sets the hexahedral refinements (2 here; doc/threed.md
+// reports 3).
 
 #include "threed_test.h"
 
@@ -49,7 +51,7 @@ main(int argc, char **argv)
       << "\n set Viscosity = " << mu << "\n set Time step = 0.005\n"
       << " set Outlet conditions = outlet: PRESSURE 0\n"
       << " subsection Mesh\n  set Source = hex-cylinder\n"
-      << "  set Hex refinements = 2\n end\n"
+      << "  set Hex refinements = " << (argc > 1 ? argv[1] : "2") << "\n end\n"
       << " subsection Inflow\n  set File = womersley.flow\n"
       << "  set Profile = womersley\n  set Fourier modes = 4\n end\n"
       << " subsection Linear solver\n  set Tolerance = 1e-8\n end\nend\n";

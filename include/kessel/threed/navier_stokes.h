@@ -31,6 +31,9 @@ namespace kessel::threed
     unsigned int max_newton_iterations = 10;
     double       residual_tolerance = 1e-6, absolute_tolerance = 1e-10;
     double       increment_tolerance = 1e-6;
+    /// Modified Newton: the tangent of the predictor for the whole step
+    /// (refreshed when convergence is slow).
+    bool                   reuse_tangent = true;
     LinearSolverParameters linear;
 
     static void
