@@ -65,3 +65,9 @@ if(KESSEL_ENABLE_TESTS)
       "Directory with the shared reference data (../shared/data)")
   add_subdirectory(tests)
 endif()
+
+# Benchmarks that need more than the command line (not built by default).
+add_executable(poiseuille-convergence EXCLUDE_FROM_ALL
+               ${CMAKE_SOURCE_DIR}/contrib/benchmarks/poiseuille_convergence.cc)
+deal_ii_setup_target(poiseuille-convergence)
+target_link_libraries(poiseuille-convergence kessel)

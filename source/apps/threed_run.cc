@@ -256,13 +256,11 @@ namespace kessel::apps
         const threed::StepReport r = solver.advance();
         AssertThrow(r.converged,
                     dealii::ExcMessage(
-                      "Navier-Stokes: Newton did not converge in step " +
-                      std::to_string(r.step) + " (t = " +
-                      std::to_string(r.time) + " s): relative residual " +
-                      std::to_string(r.relative_residual) + " after " +
-                      std::to_string(r.newton_iterations) +
-                      " iterations. The outlet history up to the previous "
-                      "step is in " +
+                      "Navier-Stokes: step " + std::to_string(r.step) +
+                      " (t = " + std::to_string(r.time) +
+                      " s) failed: " + r.failure + "; relative residual " +
+                      std::to_string(r.relative_residual) +
+                      ". The outlet history up to the previous step is in " +
                       output_directory + "/outlets.csv."));
         record();
         print << std::setw(6) << r.step << std::setw(10) << std::setprecision(5)

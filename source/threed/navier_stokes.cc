@@ -8,6 +8,7 @@
 #include <deal.II/fe/mapping_fe.h>
 #include <deal.II/fe/mapping_q.h>
 #include <deal.II/lac/block_sparsity_pattern.h>
+#include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
@@ -43,6 +44,14 @@ namespace kessel::threed
                       "Spectral radius of the generalised-alpha method at "
                       "infinite frequency (dimensionless; 0 damps most, 1 "
                       "none).");
+    prm.declare_entry("Viscous term",
+                      "symmetric",
+                      dealii::Patterns::Selection("symmetric|laplacian"),
+                      "(grad w, mu (grad u + grad u^T)), whose natural "
+                      "boundary condition is the traction, or (grad w, mu "
+                      "grad u), whose outlets are the pseudo-traction -p n + "
+                      "mu du/dn and let Poiseuille flow leave undisturbed; "
+                      "the same for divergence-free flow.");
     prm.declare_entry("C_I",
                       "36",
                       dealii::Patterns::Double(0.),
@@ -94,12 +103,13 @@ namespace kessel::threed
   void
   FlowParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
-    density      = prm.get_double("Density");
-    viscosity    = prm.get_double("Viscosity");
-    time_step    = prm.get_double("Time step");
-    rho_infinity = prm.get_double("rho_infinity");
-    c_inverse    = prm.get_double("C_I");
-    c_time       = prm.get_double("C_t");
+    density           = prm.get_double("Density");
+    viscosity         = prm.get_double("Viscosity");
+    time_step         = prm.get_double("Time step");
+    rho_infinity      = prm.get_double("rho_infinity");
+    c_inverse         = prm.get_double("C_I");
+    c_time            = prm.get_double("C_t");
+    symmetric_viscous = prm.get("Viscous term") == "symmetric";
     AssertThrow(density > 0. && viscosity > 0. && time_step > 0.,
                 dealii::ExcMessage("Navier-Stokes: Density, Viscosity and "
                                    "Time step must be positive."));
@@ -143,10 +153,9 @@ namespace kessel::threed
       , comm(mesh.triangulation->get_communicator())
       , out(log, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
       , dof(*mesh.triangulation)
-      , timer(comm,
-              out,
-              dealii::TimerOutput::never,
-              dealii::TimerOutput::wall_times)
+      // Rank 0's times: a communicator-bound timer would synchronise in
+      // its destructor, and warns when a failed step unwinds it.
+      , timer(out, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
     {}
 
     FlowMesh                              &mesh;
@@ -491,7 +500,8 @@ namespace kessel::threed
               const dealii::Tensor<1, 3> r_m     = inertia + grad_p;
               const double               div_u   = dealii::trace(grad_u);
               const dealii::Tensor<2, 3> strain =
-                grad_u + dealii::transpose(grad_u);
+                p.symmetric_viscous ? grad_u + dealii::transpose(grad_u) :
+                                      grad_u;
               const double JxW = fe_values.JxW(q);
               // Residual R (the right-hand side is -R). Continuity at
               // t_{n+1}, so that the cap flows balance at every step.
@@ -540,7 +550,8 @@ namespace kessel::threed
                       const double s_diag =
                         w_a * diag * JxW + c_visc * grad_dot;
                       const dealii::Tensor<1, 3> x =
-                        c_visc * gb + phi[b] * r_supg;
+                        (p.symmetric_viscous ? c_visc : 0.) * gb +
+                        phi[b] * r_supg;
                       for (unsigned int c = 0; c < 3; ++c)
                         {
                           const unsigned int i = dof[a][c];
@@ -673,7 +684,11 @@ namespace kessel::threed
             break;
           }
         if (it == p.max_newton_iterations)
-          break;
+          {
+            report.failure =
+              "no convergence in " + std::to_string(it) + " Newton iterations";
+            break;
+          }
         // Modified Newton: a fresh tangent when the last iteration reduced
         // the residual less than tenfold.
         if (!fresh_tangent &&
@@ -699,8 +714,19 @@ namespace kessel::threed
         {
           dealii::TimerOutput::Scope scope(d->timer, "linear solve");
           const SystemOperator       op(d->jacobian, couplings, scales);
-          report.linear_iterations += solve_linear_system(
-            op, d->preconditioner, d->increment, d->rhs, p.linear);
+          try
+            {
+              report.linear_iterations += solve_linear_system(
+                op, d->preconditioner, d->increment, d->rhs, p.linear);
+            }
+          catch (const dealii::SolverControl::NoConvergence &e)
+            {
+              report.failure = "FGMRES did not converge in " +
+                               std::to_string(e.last_step) +
+                               " iterations (residual " +
+                               std::to_string(e.last_residual) + ")";
+              break;
+            }
         }
         d->zero_constraints.distribute(d->increment);
         d->solution += d->increment;

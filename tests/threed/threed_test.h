@@ -7,6 +7,7 @@
 
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
+#include <kessel/threed/section_probe.h>
 
 #include <cmath>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 /// The 3D run a parameter text describes (in the syntax of a .prm file).
 inline kessel::apps::ThreeDRun
@@ -48,9 +50,16 @@ struct Case
   double absolute_tolerance;
 };
 
-/// Relative error of the steady pressure drop and the largest relative
-/// mass imbalance over the steps.
-inline std::pair<double, double>
+/// Relative errors of the steady pressure drop between the cap mean
+/// pressures and between the section means at z = L/4 and 3L/4 (times
+/// two: free of the end effects at the caps), and the largest relative mass
+/// imbalance over the steps.
+struct DropErrors
+{
+  double caps, interior, imbalance;
+};
+
+inline DropErrors
 pressure_drop_error(const Case &c)
 {
   const double       R = 0.5 * c.length_unit, L = 4. * c.length_unit;
@@ -87,8 +96,15 @@ pressure_drop_error(const Case &c)
         break;
       drop = next;
     }
+  // Section means inside the coarsest polygon (r < 0.9 R).
+  const dealii::Tensor<1, 3> axis({0., 0., 1.});
+  const double               interior =
+    2. * (kessel::threed::section_mean_pressure(
+            solver, dealii::Point<3>(0., 0., 0.25 * L), axis, 0.9 * R) -
+          kessel::threed::section_mean_pressure(
+            solver, dealii::Point<3>(0., 0., 0.75 * L), axis, 0.9 * R));
   const double exact = 8. * c.viscosity * L * c.flow / (M_PI * std::pow(R, 4));
-  return {(drop - exact) / exact, imbalance};
+  return {(drop - exact) / exact, (interior - exact) / exact, imbalance};
 }
 
 #endif

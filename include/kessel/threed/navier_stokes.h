@@ -27,7 +27,9 @@ namespace kessel::threed
     double time_step    = 1e-3;
     double rho_infinity = 0.5;
     /// Stabilisation constants of tau_M (C_I for linear elements, C_t).
-    double       c_inverse = 36., c_time = 4.;
+    double c_inverse = 36., c_time = 4.;
+    /// Viscous term with grad u + grad u^T (traction outlets) or grad u.
+    bool         symmetric_viscous     = true;
     unsigned int max_newton_iterations = 10;
     double       residual_tolerance = 1e-6, absolute_tolerance = 1e-10;
     double       increment_tolerance = 1e-6;
@@ -54,6 +56,8 @@ namespace kessel::threed
     double mass_balance = 0., relative_mass_balance = 0.;
     double wall_time = 0.;
     bool   converged = false;
+    /// Why the step failed (empty if it converged).
+    std::string failure;
   };
 
   /**
