@@ -4,8 +4,9 @@
 set(TEST_LIBRARIES kessel)
 set(TEST_TARGET kessel-bin)
 # Parameter files (.prm.in) see @KESSEL_SHARED_DATA@ and @SOURCE_DIR@;
-# .cc tests see the macro KESSEL_SHARED_DATA.
-add_compile_definitions(KESSEL_SHARED_DATA="${KESSEL_SHARED_DATA}")
+# .cc tests see the macros KESSEL_SHARED_DATA and KESSEL_SOURCE_DIR.
+add_compile_definitions(KESSEL_SHARED_DATA="${KESSEL_SHARED_DATA}"
+                        KESSEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 foreach(_area base lumped periodicity oned network threed)
   add_subdirectory(${_area})
 endforeach()

@@ -4,6 +4,8 @@
 #include <kessel/base/atomic_file.h>
 #include <kessel/network/vessel_network.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -201,6 +203,34 @@ namespace kessel::apps
 
 
 
+  void
+  ThreeDRun::write_outlet_bcs(const std::string &filename) const
+  {
+    nlohmann::ordered_json root;
+    if (!inflow_file.empty())
+      root["period_s"] = base::read_time_series(inflow_file).period();
+    root["units"] = "cgs: R dyn s/cm^5, C cm^5/dyn, pressures dyn/cm^2";
+    root["rcr"]   = nlohmann::ordered_json::object();
+    for (const auto &[name, c] :
+         network::parse_outlet_conditions(outlet_conditions))
+      if (c.type == "RCR")
+        // The capacitor starts at the distal pressure (outlet_model()).
+        root["rcr"][name] = {{"Rp", c.values[0]},
+                             {"C", c.values[1]},
+                             {"Rd", c.values[2]},
+                             {"Po", c.values[3]},
+                             {"Pc0", c.values[3]}};
+      else if (c.type == "RESISTANCE")
+        root["resistance"][name] = {{"R", c.values[0]}, {"Pd", c.values[1]}};
+      else
+        root["pressure"][name] = {{"P", c.values[0]}};
+    base::AtomicFile file(filename);
+    file.stream() << root.dump(1) << '\n';
+    file.commit();
+  }
+
+
+
   int
   ThreeDRun::run(std::ostream &log) const
   {
@@ -223,7 +253,10 @@ namespace kessel::apps
     auto      &solver     = *simulation->solver;
 
     if (root)
-      std::filesystem::create_directories(output_directory);
+      {
+        std::filesystem::create_directories(output_directory);
+        write_outlet_bcs(output_directory + "/outlet_bcs.json");
+      }
     MPI_Barrier(comm);
     std::ofstream history;
     if (root)

@@ -5,6 +5,7 @@
 #include <deal.II/grid/tria_description.h>
 
 #include <kessel/base/atomic_file.h>
+#include <kessel/network/surface.h>
 #include <kessel/network/triangulation.h>
 #include <kessel/threed/flow_mesh.h>
 
@@ -23,7 +24,10 @@ namespace kessel::threed
                       "`Built-in model`, tetrahedra as `Meshing` says), "
                       "hex-cylinder (hexahedral cylinder), or a mesh: a "
                       "SimVascular mesh-complete directory, a .vtu (with "
-                      "`Surface file`) or a gmsh .msh; lengths in cm.");
+                      "`Surface file`) or a gmsh .msh, or a faced surface "
+                      ".vtp (ModelFaceID; names from `Face names` or the "
+                      ".mdl beside it) meshed with gmsh as `Meshing` says; "
+                      "lengths in cm.");
     prm.declare_entry("Surface file",
                       "",
                       dealii::Patterns::Anything(),
@@ -166,6 +170,12 @@ namespace kessel::threed
               for (const auto &[id, info] : names)
                 mesh.serial.faces[id] = info;
             }
+          else if (source.source.size() > 4 &&
+                   source.source.substr(source.source.size() - 4) == ".vtp")
+            // A faced surface (ModelFaceID, .mdl names): mesh it.
+            mesh.serial =
+              network::mesh_surface(network::read_surface(source.source, names),
+                                    source.meshing);
           else
             mesh.serial = network::read_volume_mesh(source.source,
                                                     source.surface_file,

@@ -14,12 +14,14 @@
 #include <deal.II/numerics/vector_tools.h>
 #include <deal.II/numerics/vector_tools_evaluate.h>
 
+#include <kessel/threed/backflow.h>
 #include <kessel/threed/navier_stokes.h>
 #include <kessel/threed/stabilization.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace kessel::threed
 {
@@ -52,6 +54,13 @@ namespace kessel::threed
                       "grad u), whose outlets are the pseudo-traction -p n + "
                       "mu du/dn and let Poiseuille flow leave undisturbed; "
                       "the same for divergence-free flow.");
+    prm.declare_entry("Backflow stabilization",
+                      "0.2",
+                      dealii::Patterns::Double(0.),
+                      "beta of the outlet traction beta rho (u.n)_- u "
+                      "(Esmaily-Moghadam et al. 2011; dimensionless, 0 "
+                      "switches it off): damps the energy that flow "
+                      "entering through an outlet brings in.");
     prm.declare_entry("C_I",
                       "36",
                       dealii::Patterns::Double(0.),
@@ -110,6 +119,7 @@ namespace kessel::threed
     c_inverse         = prm.get_double("C_I");
     c_time            = prm.get_double("C_t");
     symmetric_viscous = prm.get("Viscous term") == "symmetric";
+    backflow          = prm.get_double("Backflow stabilization");
     AssertThrow(density > 0. && viscosity > 0. && time_step > 0.,
                 dealii::ExcMessage("Navier-Stokes: Density, Viscosity and "
                                    "Time step must be positive."));
@@ -182,8 +192,9 @@ namespace kessel::threed
     std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
     BlockPreconditioner                         preconditioner;
     dealii::TimerOutput                         timer;
-    double                                      time = 0.;
-    unsigned int                                step = 0;
+    double                                      time           = 0.;
+    unsigned int                                step           = 0;
+    double                                      largest_inflow = 0.;
     std::vector<std::pair<double, std::string>> pvd_records;
     unsigned int                                output_count = 0;
   };
@@ -448,6 +459,17 @@ namespace kessel::threed
         const auto [c, a] = d->fe->system_to_component_index(i);
         dof[a][c]         = i;
       }
+    // Backflow stabilisation on the faces of outlet caps.
+    std::set<dealii::types::boundary_id> outlet_ids;
+    for (const Cap &cap : d->caps)
+      if (cap.outlet && p.backflow > 0.)
+        outlet_ids.insert(cap.id);
+    dealii::FEFaceValues<3>                      face_values(*d->mapping,
+                                        *d->fe,
+                                        *d->face_quadrature,
+                                        dealii::update_values |
+                                          dealii::update_normal_vectors |
+                                          dealii::update_JxW_values);
     std::vector<double>                          phi(nv), u_grad_phi(nv);
     std::vector<dealii::Tensor<1, 3>>            grad_phi(nv);
     dealii::FullMatrix<double>                   cell_matrix(n, n);
@@ -574,6 +596,20 @@ namespace kessel::threed
                     }
                 }
             }
+          if (!outlet_ids.empty() && cell->at_boundary())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  outlet_ids.count(cell->face(f)->boundary_id()))
+                {
+                  face_values.reinit(cell, f);
+                  add_backflow_terms(face_values,
+                                     dof,
+                                     local_evaluation,
+                                     p.backflow * rho,
+                                     cf,
+                                     cell_rhs,
+                                     with_matrix ? &cell_matrix : nullptr);
+                }
           cell->get_dof_indices(dofs);
           if (with_matrix)
             d->zero_constraints.distribute_local_to_global(
@@ -755,8 +791,11 @@ namespace kessel::threed
         else
           inflow += std::abs(q);
       }
+    // Relative to the largest inflow so far: at an instant of zero inflow
+    // the imbalance is round-off over round-off.
+    d->largest_inflow = std::max(d->largest_inflow, inflow);
     report.relative_mass_balance =
-      safe_ratio(std::abs(report.mass_balance), inflow);
+      safe_ratio(std::abs(report.mass_balance), d->largest_inflow);
     return report;
   }
 

@@ -38,6 +38,14 @@ namespace kessel::apps
     std::unique_ptr<Simulation>
     make_simulation(const MPI_Comm comm, std::ostream &log) const;
 
+    /// Writes every outlet's model in the BC.json layout of `kessel
+    /// periodicity` ({"period_s": T, "rcr": {cap: {Rp, C, Rd, Po, Pc0}}},
+    /// Pc0 the capacitor pressure at t = 0; resistance and pressure
+    /// outlets under "resistance" and "pressure"), so that an outlet
+    /// history can be checked without the parameter file.
+    void
+    write_outlet_bcs(const std::string &filename) const;
+
     /// Runs (initialising MPI if the launcher did not); returns the exit
     /// code.
     int

@@ -29,7 +29,9 @@ namespace kessel::threed
     /// Stabilisation constants of tau_M (C_I for linear elements, C_t).
     double c_inverse = 36., c_time = 4.;
     /// Viscous term with grad u + grad u^T (traction outlets) or grad u.
-    bool         symmetric_viscous     = true;
+    bool symmetric_viscous = true;
+    /// Backflow stabilisation coefficient beta (dimensionless).
+    double       backflow              = 0.2;
     unsigned int max_newton_iterations = 10;
     double       residual_tolerance = 1e-6, absolute_tolerance = 1e-10;
     double       increment_tolerance = 1e-6;
@@ -52,7 +54,8 @@ namespace kessel::threed
     unsigned int newton_iterations = 0, linear_iterations = 0;
     double       momentum_residual = 0., continuity_residual = 0.;
     double       relative_residual = 0., relative_increment = 0.;
-    /// Sum of all cap flows (cm^3/s) and that sum over the inflow.
+    /// Sum of all cap flows (cm^3/s) and that sum over the largest inflow
+    /// of the run so far.
     double mass_balance = 0., relative_mass_balance = 0.;
     double wall_time = 0.;
     bool   converged = false;
