@@ -6,10 +6,11 @@
 # seconds per step, Newton and GMRES iterations per step. For scale:
 # svMultiPhysics needs 0.43 s (1 rank) / 0.23 s (2 ranks) per step here.
 #
-#   sh contrib/benchmarks/svfsi_pipe.sh [build-dir] [cycles]
+#   sh contrib/benchmarks/svfsi_pipe.sh [build-dir] [cycles] [Newton tolerance]
 set -e
 build=$(realpath "${1:-build}")
 cycles=${2:-8}
+tolerance=${3:-1e-4}
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 test_binary=$build/tests/threed/svfsi_pipe.release/svfsi_pipe.release
 cmake --build "$build" --target threed.svfsi_pipe.release -j2 > /dev/null
@@ -18,8 +19,8 @@ work=$(mktemp -d)
 cd "$work"
 for np in 1 2; do
   start=$(date +%s.%N)
-  if [ "$np" = 1 ]; then "$test_binary" "$cycles"; else
-    mpirun --oversubscribe -np 2 "$test_binary" "$cycles"; fi
+  if [ "$np" = 1 ]; then "$test_binary" "$cycles" "$tolerance"; else
+    mpirun --oversubscribe -np 2 "$test_binary" "$cycles" "$tolerance"; fi
   end=$(date +%s.%N)
   awk -v np=$np -v s="$start" -v e="$end" '
     /^ +[0-9]+ +[0-9.e-]+ +[0-9]+ +[0-9]+ / { n++; newton += $3; gmres += $4; wall += $NF }

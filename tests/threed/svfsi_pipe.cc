@@ -1,6 +1,7 @@
 // Peer comparison with svFSI (../shared/data/svfsi-pipe-rcr): the pipe with
 // an RCR outlet on svFSI's own mesh, parameters/svfsi-pipe-rcr.prm with
-// fewer cycles (argument: cycles, default 1; the full eight in
+// fewer cycles (arguments: cycles, default 1, and optionally Newton's
+// relative tolerance; the full eight in
 // contrib/benchmarks/svfsi_pipe.sh). The outlet flow and the cap pressures
 // of the last cycle run against svFSI's same cycle: largest difference
 // over the cycle relative to the reference's cycle mean, and the
@@ -49,6 +50,12 @@ main(int argc, char **argv)
   prm.parse_input(directory + "/svfsi-pipe-rcr.prm");
   prm.enter_subsection("Navier-Stokes");
   prm.set("Number of time steps", std::to_string(cycles * per_cycle));
+  if (argc > 2) // Newton's relative tolerance, for the benchmark
+    {
+      prm.enter_subsection("Nonlinear solver");
+      prm.set("Relative residual tolerance", argv[2]);
+      prm.leave_subsection();
+    }
   prm.leave_subsection();
   kessel::apps::ThreeDRun run;
   run.parse_parameters(prm, directory);
