@@ -1,9 +1,15 @@
 // Robustness of the implicit outlet coupling: the pipe of
 // parameters/rcr-pipe.prm with Rp and Rd multiplied by 1, 10 and 100. The
-// rank-one outlet term grows with the resistance; applied in the operator
-// and corrected in the preconditioner by Sherman-Morrison, it must keep
-// the GMRES iterations per Newton step within twice those of the original
-// resistances (an explicit or preconditioner-blind coupling does not).
+// rank-one outlet term dP/dQ v v^T grows with the resistance; in the
+// Newton matrix it keeps the Newton iterations per step unchanged (an
+// explicit coupling, P from the last iterate, is a fixed point with about
+// the factor (dP/dQ) A dt / (rho L) = 0.5, 5, 50 here and diverges from
+// x 10 on), and applied in the operator and corrected in the
+// preconditioner by Sherman-Morrison it keeps the GMRES iterations per
+// Newton step within twice those of x 1. (A
+// rank-one term costs GMRES at most one iteration in exact arithmetic, so
+// even a preconditioner blind to it passes the second check: 8.8, 9.6, 9.9
+// iterations measured without the correction, against 7.8, 8.7, 9.0.)
 
 #include "threed_test.h"
 
@@ -11,7 +17,7 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  std::vector<double>                      per_newton;
+  std::vector<double>                      per_newton, newton_per_step;
   for (const double factor : {1., 10., 100.})
     {
       std::ostringstream prm;
@@ -41,13 +47,15 @@ main(int argc, char **argv)
           gmres += r.linear_iterations;
         }
       per_newton.push_back(double(gmres) / newton);
-      root_out() << std::setprecision(6) << "Rp, Rd x " << factor
-                 << ": cap pressure " << std::setprecision(6)
-                 << simulation->solver->cap_pressures()[1]
-                 << " dyn/cm^2, GMRES per Newton step " << std::fixed
-                 << std::setprecision(1) << per_newton.back()
-                 << std::defaultfloat << ", within 2x of x 1: "
-                 << (per_newton.back() <= 2. * per_newton[0] ? "yes" : "NO")
-                 << '\n';
+      newton_per_step.push_back(newton / 15.);
+      root_out()
+        << std::setprecision(6) << "Rp, Rd x " << factor << ": cap pressure "
+        << std::setprecision(6) << simulation->solver->cap_pressures()[1]
+        << " dyn/cm^2, Newton per step " << std::fixed << std::setprecision(2)
+        << newton_per_step.back() << " (at most x 1 + 0.5: "
+        << (newton_per_step.back() <= newton_per_step[0] + 0.5 ? "yes" : "NO")
+        << "), GMRES per Newton step " << std::setprecision(1)
+        << per_newton.back() << std::defaultfloat << ", within 2x of x 1: "
+        << (per_newton.back() <= 2. * per_newton[0] ? "yes" : "NO") << '\n';
     }
 }
