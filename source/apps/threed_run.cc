@@ -3,9 +3,12 @@
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/network/vessel_network.h>
+#include <kessel/periodicity/monitor.h>
+#include <kessel/periodicity/report.h>
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -31,6 +34,24 @@ namespace kessel::apps
                       "Rd [Pd]; cap: RESISTANCE R [Pd]; cap: PRESSURE P` "
                       "(dyn s/cm^5, cm^5/dyn, dyn/cm^2); coupled "
                       "implicitly.");
+    prm.declare_entry("Run until periodic",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Run cycle by cycle (the period of the inflow File, a "
+                      "whole number of time steps) until every RCR outlet's "
+                      "asymptotic error (and flow cyclic error) is below "
+                      "the periodicity tolerance, instead of Number of time "
+                      "steps; the last cycle is then written as the "
+                      "periodic result (periodic_cycle.csv).");
+    prm.declare_entry("Periodicity tolerance",
+                      "0.01",
+                      dealii::Patterns::Double(0., 1.),
+                      "Tolerance of the periodicity criterion (a fraction, "
+                      "0.01 = 1 %).");
+    prm.declare_entry("Maximum number of cardiac cycles",
+                      "20",
+                      dealii::Patterns::Integer(1),
+                      "Upper limit on the cycles of a run until periodic.");
     prm.enter_subsection("Inflow");
     prm.declare_entry("Face",
                       "inlet",
@@ -91,8 +112,11 @@ namespace kessel::apps
     prm.enter_subsection("Navier-Stokes");
     flow.parse_parameters(prm);
     mesh.parse_parameters(prm, directory);
-    n_steps           = prm.get_integer("Number of time steps");
-    outlet_conditions = prm.get("Outlet conditions");
+    n_steps               = prm.get_integer("Number of time steps");
+    outlet_conditions     = prm.get("Outlet conditions");
+    until_periodic        = prm.get_bool("Run until periodic");
+    periodicity_tolerance = prm.get_double("Periodicity tolerance");
+    maximum_cycles        = prm.get_integer("Maximum number of cardiac cycles");
     prm.enter_subsection("Inflow");
     inlet_name  = prm.get("Face");
     inflow_file = prm.get("File");
@@ -114,6 +138,17 @@ namespace kessel::apps
 
   namespace
   {
+    lumped::RCRParameters
+    rcr_parameters(const network::OutletCondition &c)
+    {
+      lumped::RCRParameters rcr;
+      rcr.proximal_resistance = c.values[0];
+      rcr.capacitance         = c.values[1];
+      rcr.distal_resistance   = c.values[2];
+      rcr.distal_pressure     = c.values[3];
+      return rcr;
+    }
+
     std::shared_ptr<coupling::OutletModel>
     outlet_model(const network::OutletCondition &c)
     {
@@ -123,11 +158,7 @@ namespace kessel::apps
       if (c.type == "PRESSURE")
         return std::make_shared<coupling::PressureOutlet>(
           base::TimeSeries(c.values[0]));
-      lumped::RCRParameters rcr;
-      rcr.proximal_resistance = c.values[0];
-      rcr.capacitance         = c.values[1];
-      rcr.distal_resistance   = c.values[2];
-      rcr.distal_pressure     = c.values[3];
+      const auto rcr = rcr_parameters(c);
       return std::make_shared<coupling::RCROutlet>(rcr, rcr.distal_pressure);
     }
   } // namespace
@@ -270,21 +301,75 @@ namespace kessel::apps
           history << ",Q_" << name << ",p_" << name;
         history << '\n' << std::setprecision(12);
       }
-    const auto record = [&]() {
+    // Running until periodic: a periodicity monitor on the RCR caps,
+    // consulted after every cycle (on every rank, so that all stop alike).
+    std::optional<periodicity::Monitor> monitor;
+    std::vector<unsigned int>           monitored;
+    unsigned int steps_per_cycle = 0, total_steps = n_steps;
+    if (until_periodic)
+      {
+        AssertThrow(!inflow_file.empty(),
+                    dealii::ExcMessage("Navier-Stokes: Run until periodic "
+                                       "needs a periodic inflow File."));
+        const double period = base::read_time_series(inflow_file).period();
+        const double ratio  = period / flow.time_step;
+        steps_per_cycle     = static_cast<unsigned int>(std::round(ratio));
+        AssertThrow(steps_per_cycle > 0 &&
+                      std::abs(ratio - steps_per_cycle) < 1e-6 * ratio,
+                    dealii::ExcMessage(
+                      "Navier-Stokes: Run until periodic needs a whole "
+                      "number of time steps per cycle; the period " +
+                      std::to_string(period) + " s is " +
+                      std::to_string(ratio) + " time steps."));
+        const auto conditions =
+          network::parse_outlet_conditions(outlet_conditions);
+        std::vector<periodicity::Monitor::Outlet> outlets;
+        for (unsigned int k = 0; k < solver.cap_names().size(); ++k)
+          {
+            const auto c = conditions.find(solver.cap_names()[k]);
+            if (c != conditions.end() && c->second.type == "RCR")
+              {
+                outlets.push_back({c->first, rcr_parameters(c->second)});
+                monitored.push_back(k);
+              }
+          }
+        monitor.emplace(outlets, period, periodicity_tolerance);
+        total_steps = maximum_cycles * steps_per_cycle;
+      }
+    std::vector<std::vector<double>> rows; // the history, for the last cycle
+    const auto                       record = [&]() {
       const auto q = solver.cap_flows();
       const auto p = solver.cap_pressures();
+      if (monitor)
+        {
+          std::vector<double> flows, pressures;
+          for (const unsigned int k : monitored)
+            {
+              flows.push_back(q[k]);
+              pressures.push_back(p[k]);
+            }
+          monitor->add_sample(solver.time(), flows, pressures);
+        }
       if (!root)
         return;
+      std::vector<double> row = {solver.time()};
       history << solver.time();
       for (unsigned int k = 0; k < q.size(); ++k)
-        history << ',' << q[k] << ',' << p[k];
+        {
+          history << ',' << q[k] << ',' << p[k];
+          row.push_back(q[k]);
+          row.push_back(p[k]);
+        }
       history << std::endl;
+      if (monitor)
+        rows.push_back(row);
     };
     record();
 
     print << "  step      time  Newton  GMRES  |R_M| (dyn)  |R_C| (cm^3/s)"
              "  mass balance  wall (s)\n";
-    for (unsigned int n = 0; n < n_steps; ++n)
+    bool periodic = false;
+    for (unsigned int n = 0; n < total_steps && !periodic; ++n)
       {
         const threed::StepReport r = solver.advance();
         AssertThrow(r.converged,
@@ -303,9 +388,42 @@ namespace kessel::apps
               << r.continuity_residual << std::setw(14)
               << r.relative_mass_balance << std::defaultfloat
               << std::setprecision(3) << std::setw(10) << r.wall_time << '\n';
+        if (monitor && r.step % steps_per_cycle == 0)
+          {
+            periodic = monitor->cycle_completed();
+            print << "Cycle " << r.step / steps_per_cycle << " complete:\n";
+            periodicity::print_periodicity_report(monitor->analysis(), print);
+          }
         if ((output_every > 0 && r.step % output_every == 0) ||
-            n + 1 == n_steps)
+            n + 1 == total_steps || periodic)
           solver.write_fields(output_directory);
+      }
+    if (monitor && root)
+      {
+        base::AtomicFile table(output_directory + "/periodicity.csv");
+        periodicity::write_periodicity_csv(monitor->analysis(), table.stream());
+        table.commit();
+        // The last complete cycle (both ends) as the periodic result.
+        base::AtomicFile cycle(output_directory + "/periodic_cycle.csv");
+        cycle.stream() << "time";
+        for (const auto &name : solver.cap_names())
+          cycle.stream() << ",Q_" << name << ",p_" << name;
+        cycle.stream() << '\n' << std::setprecision(12);
+        const std::size_t last = (rows.size() - 1) / steps_per_cycle;
+        for (std::size_t i = (last - 1) * steps_per_cycle; i < rows.size(); ++i)
+          {
+            for (std::size_t j = 0; j < rows[i].size(); ++j)
+              cycle.stream() << (j > 0 ? "," : "") << rows[i][j];
+            cycle.stream() << '\n';
+          }
+        cycle.commit();
+        if (periodic)
+          print << "Periodic after " << (rows.size() - 1) / steps_per_cycle
+                << " cardiac cycles: the last one is in periodic_cycle.csv\n";
+        else
+          print << "Not periodic after the maximum of " << maximum_cycles
+                << " cardiac cycles (the last one is in "
+                   "periodic_cycle.csv)\n";
       }
     print << "Results in " << output_directory
           << " (outlets.csv, solution.pvd)\n";

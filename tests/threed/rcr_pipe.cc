@@ -17,15 +17,8 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const std::string        directory = KESSEL_SOURCE_DIR "/parameters";
-  dealii::ParameterHandler prm;
-  kessel::apps::declare_parameters(prm);
-  prm.parse_input(directory + "/rcr-pipe.prm");
-  kessel::apps::ThreeDRun run;
-  run.parse_parameters(prm, directory);
-  run.output_directory = "results";
-  std::ostringstream log;
-  AssertThrow(run.run(log) == 0, dealii::ExcMessage("run failed"));
+  std::ostringstream                       log;
+  run_shipped("rcr-pipe.prm", log);
 
   const auto  table = kessel::base::Table::read("results/outlets.csv");
   const auto &t = table.column("time"), &q = table.column("Q_outlet"),

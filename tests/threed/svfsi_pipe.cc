@@ -42,26 +42,20 @@ int
 main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
-  const unsigned int       cycles    = argc > 1 ? std::stoi(argv[1]) : 1;
-  const unsigned int       per_cycle = 200; // T = 1 s, dt = 0.005 s
-  const std::string        directory = KESSEL_SOURCE_DIR "/parameters";
-  dealii::ParameterHandler prm;
-  kessel::apps::declare_parameters(prm);
-  prm.parse_input(directory + "/svfsi-pipe-rcr.prm");
-  prm.enter_subsection("Navier-Stokes");
-  prm.set("Number of time steps", std::to_string(cycles * per_cycle));
-  if (argc > 2) // Newton's relative tolerance, for the benchmark
-    {
-      prm.enter_subsection("Nonlinear solver");
-      prm.set("Relative residual tolerance", argv[2]);
-      prm.leave_subsection();
-    }
-  prm.leave_subsection();
-  kessel::apps::ThreeDRun run;
-  run.parse_parameters(prm, directory);
-  run.output_directory = "results";
-  std::ofstream log("log.txt"); // per-step iterations for the benchmark
-  AssertThrow(run.run(log) == 0, dealii::ExcMessage("run failed"));
+  const unsigned int cycles    = argc > 1 ? std::stoi(argv[1]) : 1;
+  const unsigned int per_cycle = 200; // T = 1 s, dt = 0.005 s
+  std::ofstream      log("log.txt");  // per-step iterations for the benchmark
+  run_shipped("svfsi-pipe-rcr.prm", log, [&](dealii::ParameterHandler &prm) {
+    prm.enter_subsection("Navier-Stokes");
+    prm.set("Number of time steps", std::to_string(cycles * per_cycle));
+    if (argc > 2) // Newton's relative tolerance, for the benchmark
+      {
+        prm.enter_subsection("Nonlinear solver");
+        prm.set("Relative residual tolerance", argv[2]);
+        prm.leave_subsection();
+      }
+    prm.leave_subsection();
+  });
   if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) != 0)
     return 0;
 

@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -27,6 +28,25 @@ parse_run(const std::string &text)
   kessel::apps::ThreeDRun run;
   run.parse_parameters(prm, ".");
   return run;
+}
+
+/// Runs parameters/@p file as shipped, after @p edit (in the top-level
+/// section) if given, with its results in ./results; logs to @p log.
+inline void
+run_shipped(const std::string                                     &file,
+            std::ostream                                          &log,
+            const std::function<void(dealii::ParameterHandler &)> &edit = {})
+{
+  const std::string        directory = KESSEL_SOURCE_DIR "/parameters";
+  dealii::ParameterHandler prm;
+  kessel::apps::declare_parameters(prm);
+  prm.parse_input(directory + "/" + file);
+  if (edit)
+    edit(prm);
+  kessel::apps::ThreeDRun run;
+  run.parse_parameters(prm, directory);
+  run.output_directory = "results";
+  AssertThrow(run.run(log) == 0, dealii::ExcMessage(file + " failed"));
 }
 
 /// Rank 0's std::cout, a sink elsewhere.

@@ -63,7 +63,10 @@ namespace kessel::apps
     bool                   fourier                    = false;
     unsigned int           fourier_modes              = 10;
     std::string            outlet_conditions;
-    unsigned int           output_every = 0;
+    bool                   until_periodic        = false;
+    double                 periodicity_tolerance = 0.01;
+    unsigned int           maximum_cycles        = 20;
+    unsigned int           output_every          = 0;
   };
 } // namespace kessel::apps
 
