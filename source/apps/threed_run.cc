@@ -283,26 +283,9 @@ namespace kessel::apps
     const auto simulation = make_simulation(comm, print);
     auto      &solver     = *simulation->solver;
 
-    if (root)
-      {
-        std::filesystem::create_directories(output_directory);
-        write_outlet_bcs(output_directory + "/outlet_bcs.json");
-      }
-    MPI_Barrier(comm);
-    std::ofstream history;
-    if (root)
-      {
-        history.open(output_directory + "/outlets.csv");
-        AssertThrow(history,
-                    dealii::ExcMessage("Cannot write " + output_directory +
-                                       "/outlets.csv"));
-        history << "time";
-        for (const auto &name : solver.cap_names())
-          history << ",Q_" << name << ",p_" << name;
-        history << '\n' << std::setprecision(12);
-      }
     // Running until periodic: a periodicity monitor on the RCR caps,
-    // consulted after every cycle (on every rank, so that all stop alike).
+    // consulted after every cycle (on every rank, so that all stop alike);
+    // checked before anything is written.
     std::optional<periodicity::Monitor> monitor;
     std::vector<unsigned int>           monitored;
     unsigned int steps_per_cycle = 0, total_steps = n_steps;
@@ -335,6 +318,25 @@ namespace kessel::apps
           }
         monitor.emplace(outlets, period, periodicity_tolerance);
         total_steps = maximum_cycles * steps_per_cycle;
+      }
+
+    if (root)
+      {
+        std::filesystem::create_directories(output_directory);
+        write_outlet_bcs(output_directory + "/outlet_bcs.json");
+      }
+    MPI_Barrier(comm);
+    std::ofstream history;
+    if (root)
+      {
+        history.open(output_directory + "/outlets.csv");
+        AssertThrow(history,
+                    dealii::ExcMessage("Cannot write " + output_directory +
+                                       "/outlets.csv"));
+        history << "time";
+        for (const auto &name : solver.cap_names())
+          history << ",Q_" << name << ",p_" << name;
+        history << '\n' << std::setprecision(12);
       }
     std::vector<std::vector<double>> rows; // the history, for the last cycle
     const auto                       record = [&]() {
