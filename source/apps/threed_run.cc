@@ -245,12 +245,15 @@ namespace kessel::apps
     for (const auto &[name, c] :
          network::parse_outlet_conditions(outlet_conditions))
       if (c.type == "RCR")
-        // The capacitor starts at the distal pressure (outlet_model()).
-        root["rcr"][name] = {{"Rp", c.values[0]},
-                             {"C", c.values[1]},
-                             {"Rd", c.values[2]},
-                             {"Po", c.values[3]},
-                             {"Pc0", c.values[3]}};
+        {
+          // The capacitor starts at the distal pressure (outlet_model()).
+          const auto rcr    = rcr_parameters(c);
+          root["rcr"][name] = {{"Rp", rcr.proximal_resistance},
+                               {"C", rcr.capacitance},
+                               {"Rd", rcr.distal_resistance},
+                               {"Po", rcr.distal_pressure},
+                               {"Pc0", rcr.distal_pressure}};
+        }
       else if (c.type == "RESISTANCE")
         root["resistance"][name] = {{"R", c.values[0]}, {"Pd", c.values[1]}};
       else
