@@ -40,7 +40,10 @@ case "$mode" in
   build) ;;
   demo)
     cd "$build_dir"
-    ./kessel run "$source_dir/parameters/demo.prm"
+    # The whole chain on the built-in aorta-like model, from three initial
+    # conditions (about 8 minutes on one core; report in
+    # parameters/pipeline-aorta-results/report/).
+    ./kessel pipeline "$source_dir/parameters/pipeline-aorta.prm"
     ;;
   test)
     cd "$build_dir"

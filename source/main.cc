@@ -6,6 +6,7 @@
 #include <kessel/apps/lumped_run.h>
 #include <kessel/apps/oned_run.h>
 #include <kessel/apps/periodicity.h>
+#include <kessel/apps/pipeline.h>
 #include <kessel/apps/run.h>
 #include <kessel/base/version.h>
 
@@ -52,6 +53,18 @@ Usage:
                                  1D (svOneDSolver .in) and 0D (svZeroDSolver
                                  JSON) models of a centreline, outlets named
                                  after the nearest caps
+  kessel pipeline FILE.prm [--initial-condition zero|steady|1d|compare]
+                                 geometry -> mesh -> centreline -> 1D model
+                                 -> periodic 1D -> 1D-to-3D map -> 3D run
+                                 until periodic (for each initial condition
+                                 with compare); report/ with convergence.csv,
+                                 cycles.csv, stages.csv, summary.md, plots
+  kessel map FILE.prm            the 1D initial condition alone: the
+                                 periodic 1D solution mapped onto the mesh,
+                                 written to <Output directory>/initial/
+                                 (map.vtu with CenterlineId, BranchId,
+                                 RadialCoordinate, SectionArea, Tangent,
+                                 velocity, pressure)
   kessel --print-parameters      print every parameter with its default
   kessel --help                  this text
   kessel --version               version and git revision
@@ -92,6 +105,12 @@ Usage:
         std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
     if (args[0] == "network")
       return kessel::apps::network_command(
+        std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
+    if (args[0] == "map")
+      return kessel::apps::map_command(
+        std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
+    if (args[0] == "pipeline")
+      return kessel::apps::pipeline_command(
         std::vector<std::string>(args.begin() + 1, args.end()), std::cout);
     if (args[0] == "periodicity")
       return kessel::apps::periodicity_command(

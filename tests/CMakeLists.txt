@@ -7,7 +7,7 @@ set(TEST_TARGET kessel-bin)
 # .cc tests see the macros KESSEL_SHARED_DATA and KESSEL_SOURCE_DIR.
 add_compile_definitions(KESSEL_SHARED_DATA="${KESSEL_SHARED_DATA}"
                         KESSEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-foreach(_area base lumped periodicity oned network threed)
+foreach(_area base lumped periodicity oned network threed initial)
   add_subdirectory(${_area})
 endforeach()
 
@@ -17,6 +17,9 @@ add_test(NAME cli/failed_runs_keep_results
           $<TARGET_FILE:kessel-bin>)
 add_test(NAME cli/mesh_and_network
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_and_network.sh
+          $<TARGET_FILE:kessel-bin>)
+add_test(NAME cli/pipeline_aorta
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_aorta.sh
           $<TARGET_FILE:kessel-bin>)
 add_test(NAME cli/example_3d
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_3d.sh

@@ -1,6 +1,7 @@
 #include <deal.II/base/exceptions.h>
 
 #include <kessel/apps/lumped_run.h>
+#include <kessel/apps/pipeline.h>
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
@@ -24,10 +25,12 @@ namespace kessel::apps
                       "results",
                       dealii::Patterns::FileName(
                         dealii::Patterns::FileName::output),
-                      "Where results are written, relative to the working "
-                      "directory; created if missing.");
+                      "Where results are written, relative to the parameter "
+                      "file's directory (`kessel run` with a .prm); created if "
+                      "missing.");
     LumpedRun::declare_parameters(prm);
     ThreeDRun::declare_parameters(prm);
+    declare_pipeline_parameters(prm);
     // Geometry and reduced models (read by `kessel mesh` and `kessel
     // network --parameters`).
     network::BuiltinGeometry::declare_parameters(prm);

@@ -1,4 +1,5 @@
 #include <deal.II/base/mpi.h>
+#include <deal.II/base/timer.h>
 
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
@@ -88,6 +89,47 @@ namespace kessel::apps
                       dealii::Patterns::Integer(0, 200),
                       "Harmonics kept in the Fourier series.");
     prm.leave_subsection();
+    prm.enter_subsection("Initial condition");
+    prm.declare_entry("Type",
+                      "zero",
+                      dealii::Patterns::Selection("zero|steady|1d"),
+                      "zero: u = 0, p = 0, RCR capacitors at their distal "
+                      "pressure; steady: a steady solve at the mean inflow "
+                      "with each RCR as Rp + Rd, capacitors charged to "
+                      "Pd + Rd Q; 1d: the periodic solution of the 1D model "
+                      "of the centreline (Reduced models) mapped onto the "
+                      "mesh, capacitors from the 1D outlets.");
+    prm.declare_entry("Centerline file",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "VMTK/SimVascular centreline .vtp for the 1d initial "
+                      "condition; empty: the exact centreline of the "
+                      "built-in model.");
+    prm.declare_entry("1D periodicity tolerance",
+                      "0.001",
+                      dealii::Patterns::Double(0., 1.),
+                      "The 1D model runs until every RCR outlet is within "
+                      "this fraction of its periodic state.");
+    prm.declare_entry("1D maximum cycles",
+                      "60",
+                      dealii::Patterns::Integer(1),
+                      "Cycle limit of that 1D run.");
+    prm.declare_entry("Steady pseudo time step",
+                      "0",
+                      dealii::Patterns::Double(0.),
+                      "Pseudo time step of the steady solve (s); 0: the "
+                      "cardiac period (1 s for a steady inflow).");
+    prm.declare_entry("Steady maximum steps",
+                      "40",
+                      dealii::Patterns::Integer(1),
+                      "Limit on the pseudo time steps of the steady solve.");
+    prm.declare_entry("Steady tolerance",
+                      "1e-6",
+                      dealii::Patterns::Double(0.),
+                      "The steady solve stops when no cap flow or pressure "
+                      "changes by more than this fraction of its scale in a "
+                      "step.");
+    prm.leave_subsection();
     prm.enter_subsection("Output");
     prm.declare_entry("Fields every",
                       "0",
@@ -107,6 +149,7 @@ namespace kessel::apps
   {
     output_directory =
       base::resolve_path(prm.get("Output directory"), directory);
+    reduced.parse_parameters(prm, directory);
     mesh.geometry.parse_parameters(prm);
     mesh.meshing.parse_parameters(prm);
     prm.enter_subsection("Navier-Stokes");
@@ -127,6 +170,17 @@ namespace kessel::apps
     profile                    = prm.get("Profile");
     fourier = prm.get("Interpolation") == "fourier" || profile == "womersley";
     fourier_modes = prm.get_integer("Fourier modes");
+    prm.leave_subsection();
+    prm.enter_subsection("Initial condition");
+    initial_condition = prm.get("Type");
+    centerline_file   = prm.get("Centerline file");
+    if (!centerline_file.empty())
+      centerline_file = base::resolve_path(centerline_file, directory);
+    oned_tolerance       = prm.get_double("1D periodicity tolerance");
+    oned_maximum_cycles  = prm.get_integer("1D maximum cycles");
+    steady_time_step     = prm.get_double("Steady pseudo time step");
+    steady_maximum_steps = prm.get_integer("Steady maximum steps");
+    steady_tolerance     = prm.get_double("Steady tolerance");
     prm.leave_subsection();
     prm.enter_subsection("Output");
     output_every = prm.get_integer("Fields every");
@@ -168,10 +222,12 @@ namespace kessel::apps
   std::unique_ptr<ThreeDRun::Simulation>
   ThreeDRun::make_simulation(const MPI_Comm comm, std::ostream &log) const
   {
-    auto simulation       = std::make_unique<Simulation>();
-    simulation->mesh      = threed::make_flow_mesh(mesh, comm);
-    const auto  &faces    = simulation->mesh.serial.faces;
-    unsigned int inlet_id = dealii::numbers::invalid_unsigned_int;
+    auto          simulation = std::make_unique<Simulation>();
+    dealii::Timer timer;
+    simulation->mesh         = threed::make_flow_mesh(mesh, comm);
+    simulation->mesh_seconds = timer.wall_time();
+    const auto  &faces       = simulation->mesh.serial.faces;
+    unsigned int inlet_id    = dealii::numbers::invalid_unsigned_int;
     std::string  cap_list;
     for (const auto &[id, info] : faces)
       if (info.type == network::FaceType::cap)
@@ -210,7 +266,9 @@ namespace kessel::apps
       std::make_unique<threed::NavierStokes>(simulation->mesh, flow, log);
     auto &solver = *simulation->solver;
     solver.set_inlet(inlet_id, profile_function);
-    auto conditions = network::parse_outlet_conditions(outlet_conditions);
+    simulation->inlet_id = inlet_id;
+    simulation->inflow   = profile_function;
+    auto conditions      = network::parse_outlet_conditions(outlet_conditions);
     for (const auto &[id, info] : faces)
       if (info.type == network::FaceType::cap && id != inlet_id)
         {
@@ -220,7 +278,8 @@ namespace kessel::apps
                                          info.name +
                                          "' has no entry in Outlet "
                                          "conditions."));
-          solver.set_outlet(id, outlet_model(c->second));
+          simulation->outlets[id] = outlet_model(c->second);
+          solver.set_outlet(id, simulation->outlets[id]);
           conditions.erase(c);
         }
     AssertThrow(conditions.empty(),
@@ -235,7 +294,8 @@ namespace kessel::apps
 
 
   void
-  ThreeDRun::write_outlet_bcs(const std::string &filename) const
+  ThreeDRun::write_outlet_bcs(const std::string                   &filename,
+                              const std::map<std::string, double> &pc0) const
   {
     nlohmann::ordered_json root;
     if (!inflow_file.empty())
@@ -246,13 +306,16 @@ namespace kessel::apps
          network::parse_outlet_conditions(outlet_conditions))
       if (c.type == "RCR")
         {
-          // The capacitor starts at the distal pressure (outlet_model()).
+          // The capacitor starts at the distal pressure (outlet_model())
+          // unless the initial condition charged it.
           const auto rcr    = rcr_parameters(c);
-          root["rcr"][name] = {{"Rp", rcr.proximal_resistance},
-                               {"C", rcr.capacitance},
-                               {"Rd", rcr.distal_resistance},
-                               {"Po", rcr.distal_pressure},
-                               {"Pc0", rcr.distal_pressure}};
+          const auto start  = pc0.find(name);
+          root["rcr"][name] = {
+            {"Rp", rcr.proximal_resistance},
+            {"C", rcr.capacitance},
+            {"Rd", rcr.distal_resistance},
+            {"Po", rcr.distal_pressure},
+            {"Pc0", start != pc0.end() ? start->second : rcr.distal_pressure}};
         }
       else if (c.type == "RESISTANCE")
         root["resistance"][name] = {{"R", c.values[0]}, {"Pd", c.values[1]}};
@@ -266,7 +329,7 @@ namespace kessel::apps
 
 
   int
-  ThreeDRun::run(std::ostream &log) const
+  ThreeDRun::run(std::ostream &log, Statistics *statistics) const
   {
     // The 3D solver needs MPI (Trilinos, p4est) even on one rank.
     std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
@@ -323,10 +386,14 @@ namespace kessel::apps
         total_steps = maximum_cycles * steps_per_cycle;
       }
 
+    dealii::Timer stage;
+    const auto    pc0             = apply_initial_condition(*simulation, print);
+    const double  initial_seconds = stage.wall_time();
+    stage.restart();
     if (root)
       {
         std::filesystem::create_directories(output_directory);
-        write_outlet_bcs(output_directory + "/outlet_bcs.json");
+        write_outlet_bcs(output_directory + "/outlet_bcs.json", pc0);
       }
     MPI_Barrier(comm);
     std::ofstream history;
@@ -395,9 +462,25 @@ namespace kessel::apps
               << std::setprecision(3) << std::setw(10) << r.wall_time << '\n';
         if (monitor && r.step % steps_per_cycle == 0)
           {
-            periodic = monitor->cycle_completed();
-            print << "Cycle " << r.step / steps_per_cycle << " complete:\n";
-            periodicity::print_periodicity_report(monitor->analysis(), print);
+            periodic          = monitor->cycle_completed();
+            const auto  &a    = monitor->analysis();
+            unsigned int more = 0;
+            for (const auto &o : a.outlets)
+              more = std::max(more, o.cycles.back().cycles_to_tolerance);
+            const double per_cycle =
+              stage.wall_time() / (r.step / steps_per_cycle);
+            print << "Cycle " << r.step / steps_per_cycle << " complete ("
+                  << std::fixed << std::setprecision(1) << stage.wall_time()
+                  << " s, " << per_cycle << " s per cycle"
+                  << (periodic ?
+                        "" :
+                        "; about " + std::to_string(more) + " more cycles, " +
+                          std::to_string(
+                            static_cast<long>(std::round(more * per_cycle))) +
+                          " s")
+                  << "):\n"
+                  << std::defaultfloat;
+            periodicity::print_periodicity_report(a, print);
           }
         if ((output_every > 0 && r.step % output_every == 0) ||
             n + 1 == total_steps || periodic)
@@ -429,6 +512,39 @@ namespace kessel::apps
           print << "Not periodic after the maximum of " << maximum_cycles
                 << " cardiac cycles (the last one is in "
                    "periodic_cycle.csv)\n";
+      }
+    if (statistics)
+      {
+        *statistics                 = Statistics();
+        statistics->mesh_seconds    = simulation->mesh_seconds;
+        statistics->initial_seconds = initial_seconds;
+        statistics->solve_seconds   = stage.wall_time();
+        statistics->steps           = solver.step();
+        statistics->periodic        = periodic;
+        if (monitor)
+          {
+            const auto &a      = monitor->analysis();
+            statistics->cycles = a.n_cycles;
+            for (const auto &o : a.outlets)
+              statistics->outlets.push_back(o.name);
+            statistics->mean_pressure.resize(a.outlets.size());
+            statistics->outlet_error.resize(a.outlets.size());
+            for (unsigned int n = 0; n < a.n_cycles; ++n)
+              {
+                double e = 0., f = 0.;
+                for (unsigned int k = 0; k < a.outlets.size(); ++k)
+                  {
+                    const auto &c = a.outlets[k].cycles[n];
+                    e             = std::max(e, c.asymptotic_error);
+                    if (n > 0)
+                      f = std::max(f, c.flow_cyclic_error);
+                    statistics->mean_pressure[k].push_back(c.mean_pressure);
+                    statistics->outlet_error[k].push_back(c.asymptotic_error);
+                  }
+                statistics->asymptotic_error.push_back(e);
+                statistics->flow_error.push_back(n > 0 ? f : 1.);
+              }
+          }
       }
     print << "Results in " << output_directory
           << " (outlets.csv, solution.pvd)\n";

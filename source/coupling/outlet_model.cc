@@ -115,6 +115,14 @@ namespace kessel::coupling
 
 
   void
+  RCROutlet::set_capacitor_pressure(const double pressure)
+  {
+    pc = pressure;
+  }
+
+
+
+  void
   RCROutlet::commit(const double flow_end)
   {
     pc = parameters.capacitor_step(pc, step_flow_start, flow_end, step_size);

@@ -276,9 +276,11 @@ namespace kessel::network
             s.name   = "branch" + std::to_string(branch.id) + "_seg" +
                      std::to_string(e - 1);
             const std::size_t i0 = ends[e - 1], i1 = ends[e];
-            s.length   = branch.arc_length[i1] - branch.arc_length[i0];
-            s.area_in  = branch.area[i0];
-            s.area_out = branch.area[i1];
+            s.length      = branch.arc_length[i1] - branch.arc_length[i0];
+            s.first_point = i0;
+            s.last_point  = i1;
+            s.area_in     = branch.area[i0];
+            s.area_out    = branch.area[i1];
             // R, C, L integrated along the samples (trapezoidal rule).
             for (std::size_t k = i0; k < i1; ++k)
               {

@@ -190,6 +190,23 @@ namespace kessel::oned
       }
 
     write_outlet_history(history, system, times, outlet_values);
+    for (unsigned int s = 0; s < model.segments.size(); ++s)
+      {
+        SegmentSolution   solution;
+        const std::size_t n = system.n_nodes(s);
+        for (unsigned int k = 0; k < n; ++k)
+          {
+            solution.z.push_back(model.segments[s].length * k / (n - 1));
+            solution.flow.push_back(state.y[system.index(s, k, 1)]);
+            solution.area.push_back(state.y[system.index(s, k, 0)]);
+            solution.pressure.push_back(system.pressure(state.y, s, k));
+          }
+        summary.final_solution.push_back(std::move(solution));
+      }
+    for (const auto &o : system.outlets())
+      if (const auto *rcr =
+            dynamic_cast<const coupling::RCROutlet *>(o.model.get()))
+        summary.final_capacitor_pressures[o.name] = rcr->capacitor_pressure();
     write_dat_files(options.output_directory, system, saved);
     if (options.write_vtu || model.output_format != "TEXT")
       {

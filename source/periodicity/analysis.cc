@@ -133,7 +133,9 @@ namespace kessel::periodicity
                              interpolate(previous_flow, Q.times[i] - period));
                 const auto [lo, hi] =
                   std::minmax_element(Q.values.begin(), Q.values.end());
-                const double range = *hi - *lo;
+                // The flow's scale: its range over the cycle, or its mean
+                // for a nearly steady flow (whose range is round-off).
+                const double range = std::max(*hi - *lo, std::abs(m.mean_flow));
                 m.flow_cyclic_error =
                   range > 0. ? cycle_mean(difference) / range : 0.;
               }

@@ -12,10 +12,10 @@
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
-#include <deal.II/numerics/vector_tools_evaluate.h>
 
 #include <kessel/threed/backflow.h>
 #include <kessel/threed/navier_stokes.h>
+#include <kessel/threed/point_values.h>
 #include <kessel/threed/stabilization.h>
 
 #include <cmath>
@@ -196,7 +196,9 @@ namespace kessel::threed
     unsigned int                                step           = 0;
     double                                      largest_inflow = 0.;
     std::vector<std::pair<double, std::string>> pvd_records;
-    unsigned int                                output_count = 0;
+    /// Point evaluation (built on first use).
+    mutable std::unique_ptr<PointValues> point_values;
+    unsigned int                         output_count = 0;
   };
 
 
@@ -217,8 +219,13 @@ namespace kessel::threed
   NavierStokes::set_inlet(const unsigned int             face_id,
                           std::shared_ptr<InflowProfile> profile)
   {
+    AssertThrow(d->caps.empty() || face_id == d->inlet_id,
+                dealii::ExcMessage("The inlet cap cannot move after setup."));
     d->inlet_id = face_id;
     d->inlet    = profile;
+    for (const auto &cap : d->caps)
+      if (cap.id == face_id)
+        d->inlet->set_outward_normal(cap.normal);
   }
 
 
@@ -228,6 +235,46 @@ namespace kessel::threed
                            std::shared_ptr<coupling::OutletModel> model)
   {
     d->outlets[face_id] = model;
+    for (auto &cap : d->caps)
+      if (cap.id == face_id)
+        {
+          AssertThrow(cap.outlet != nullptr,
+                      dealii::ExcMessage("The inlet cannot become an outlet."));
+          cap.outlet = model;
+        }
+  }
+
+
+
+  void
+  NavierStokes::set_initial_condition(const dealii::Function<3> &initial)
+  {
+    AssertThrow(initial.n_components == 4,
+                dealii::ExcMessage("A 3D initial condition has 4 components "
+                                   "(velocity, pressure)."));
+    dealii::VectorTools::interpolate(*d->mapping, d->dof, initial, d->solution);
+    set_boundary_values(d->time);
+    d->old_solution = d->solution;
+    d->old_rate     = 0.;
+  }
+
+
+
+  void
+  NavierStokes::reset_time(const double time)
+  {
+    d->time           = time;
+    d->step           = 0;
+    d->largest_inflow = 0.;
+    d->old_rate       = 0.;
+  }
+
+
+
+  void
+  NavierStokes::set_time_step(const double time_step)
+  {
+    d->parameters.time_step = time_step;
   }
 
 
@@ -849,12 +896,13 @@ namespace kessel::threed
 
 
   std::vector<dealii::Tensor<1, 4>>
-  NavierStokes::evaluate(const std::vector<dealii::Point<3>> &points) const
+  NavierStokes::evaluate(const std::vector<dealii::Point<3>> &points,
+                         std::vector<bool>                   *inside) const
   {
     d->current = d->old_solution;
-    dealii::Utilities::MPI::RemotePointEvaluation<3> cache;
-    return dealii::VectorTools::point_values<4>(
-      *d->mapping, d->dof, d->current, points, cache);
+    if (!d->point_values)
+      d->point_values = std::make_unique<PointValues>(*d->mapping, d->dof);
+    return d->point_values->evaluate(points, d->current, inside);
   }
 
 

@@ -3,9 +3,13 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <kessel/coupling/outlet_model.h>
+#include <kessel/initial/oned_start.h>
+#include <kessel/network/vessel_network.h>
 #include <kessel/threed/flow_mesh.h>
 #include <kessel/threed/navier_stokes.h>
 
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -29,8 +33,14 @@ namespace kessel::apps
     /// The mesh and the solver with its inlet and outlets, set up.
     struct Simulation
     {
-      threed::FlowMesh                      mesh;
-      std::unique_ptr<threed::NavierStokes> solver;
+      threed::FlowMesh                       mesh;
+      std::unique_ptr<threed::NavierStokes>  solver;
+      unsigned int                           inlet_id = 0;
+      std::shared_ptr<threed::InflowProfile> inflow;
+      /// Outlet models by face id (RCRs start at Pc = Pd).
+      std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
+      /// Time spent building the mesh (s).
+      double mesh_seconds = 0.;
     };
 
     /// Builds the simulation on @p comm (MPI must be initialised); @p log
@@ -44,12 +54,49 @@ namespace kessel::apps
     /// outlets under "resistance" and "pressure"), so that an outlet
     /// history can be checked without the parameter file.
     void
-    write_outlet_bcs(const std::string &filename) const;
+    write_outlet_bcs(const std::string                   &filename,
+                     const std::map<std::string, double> &pc0 = {}) const;
+
+    /**
+     * Applies the Initial condition (prm `subsection Initial condition`):
+     * zero (u = 0, p = 0, capacitors at Pd); steady (a steady solve at the
+     * mean inflow with each RCR as Rp + Rd, capacitors charged to
+     * Pd + Rd Q); 1d (the periodic 1D solution of the centreline's model
+     * mapped onto the mesh, capacitors from the 1D outlets). Returns each RCR
+     * cap's initial capacitor pressure (dyn/cm^2) by name. Collective.
+     */
+    std::map<std::string, double>
+    apply_initial_condition(Simulation &simulation, std::ostream &log) const;
+
+    /// The centreline of the 1D initial condition: the Centerline file, or
+    /// the exact one of a built-in model.
+    network::Centerline
+    initial_centerline() const;
+
+    /// The options of the 1D initial condition: Reduced models with this
+    /// run's inflow, outlet conditions, density and viscosity; results in
+    /// <Output directory>/initial.
+    initial::OneDStartOptions
+    oned_start_options() const;
+
+    /// What a run did and how long its stages took (wall s, rank 0).
+    struct Statistics
+    {
+      double       mesh_seconds = 0., initial_seconds = 0., solve_seconds = 0.;
+      unsigned int steps = 0, cycles = 0;
+      bool         periodic = false;
+      /// With Run until periodic: per complete cycle, the largest asymptotic
+      /// error and flow cyclic error over the RCR outlets, and each outlet's
+      /// mean pressure (dyn/cm^2) and asymptotic error.
+      std::vector<double>              asymptotic_error, flow_error;
+      std::vector<std::string>         outlets;
+      std::vector<std::vector<double>> mean_pressure, outlet_error;
+    };
 
     /// Runs (initialising MPI if the launcher did not); returns the exit
-    /// code.
+    /// code and fills @p statistics if given.
     int
-    run(std::ostream &log) const;
+    run(std::ostream &log, Statistics *statistics = nullptr) const;
 
     threed::MeshSource     mesh;
     threed::FlowParameters flow;
@@ -67,6 +114,17 @@ namespace kessel::apps
     double                 periodicity_tolerance = 0.01;
     unsigned int           maximum_cycles        = 20;
     unsigned int           output_every          = 0;
+    /// Initial condition: zero, steady or 1d.
+    std::string  initial_condition = "zero";
+    std::string  centerline_file;
+    double       oned_tolerance       = 1e-3;
+    unsigned int oned_maximum_cycles  = 60;
+    double       steady_time_step     = 0.;
+    unsigned int steady_maximum_steps = 40;
+    double       steady_tolerance     = 1e-6;
+    /// The reduced-model parameters (prm `Reduced models`) for the 1D
+    /// initial condition; inflow and outlets are the 3D run's.
+    network::NetworkParameters reduced;
   };
 } // namespace kessel::apps
 

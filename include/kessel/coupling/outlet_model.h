@@ -109,6 +109,11 @@ namespace kessel::coupling
     double
     capacitor_pressure() const;
 
+    /// Resets the capacitor pressure (dyn/cm^2) between steps: initial
+    /// conditions and the outlet-state acceleration of periodic runs.
+    void
+    set_capacitor_pressure(double pressure);
+
     const lumped::RCRParameters parameters;
 
   private:

@@ -70,6 +70,9 @@ namespace kessel::network
     /// int rho / A ds (g/cm^4).
     double       resistance = 0., capacitance = 0., inductance = 0.;
     unsigned int inlet_node = 0, outlet_node = 0;
+    /// Index range [first_point, last_point] of the segment's samples in its
+    /// centreline branch (the 1D-to-3D map locates centreline points in it).
+    std::size_t first_point = 0, last_point = 0;
     /// The cap this segment ends in (outlet segments only).
     std::string outlet;
   };

@@ -4,9 +4,11 @@
 #include <kessel/oned/model.h>
 #include <kessel/periodicity/analysis.h>
 
+#include <map>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace kessel::oned
 {
@@ -28,12 +30,26 @@ namespace kessel::oned
     bool write_vtu = false;
   };
 
+  /// The solution along one segment at the end of a run (CGS): node
+  /// positions z from the segment inlet (cm), flow (cm^3/s), area (cm^2),
+  /// pressure (dyn/cm^2).
+  struct SegmentSolution
+  {
+    std::vector<double> z, flow, area, pressure;
+  };
+
   struct RunSummary
   {
     unsigned int                           n_steps                 = 0;
     unsigned int                           n_cycles                = 0;
     unsigned int                           total_newton_iterations = 0;
     std::unique_ptr<periodicity::Analysis> periodicity;
+    /// The state at the end of the run (with run-until-periodic, the end of
+    /// the periodic cycle, i.e. phase 0 of the next): per segment, and each
+    /// RCR outlet's capacitor pressure (dyn/cm^2) by outlet name. A 3D run
+    /// starts from it (initial::OneDInitialCondition).
+    std::vector<SegmentSolution>  final_solution;
+    std::map<std::string, double> final_capacitor_pressures;
   };
 
   /**

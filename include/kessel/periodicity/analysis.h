@@ -30,7 +30,8 @@ namespace kessel::periodicity
     double asymptotic_error = 0.;
     /// |mean(P_n) - mean(P_{n-1})| / mean(P_periodic); NaN for cycle 0.
     double cyclic_error = 0.;
-    /// mean |Q_n - Q_{n-1}| / (max Q_n - min Q_n); NaN for cycle 0.
+    /// mean |Q_n - Q_{n-1}| / max(max Q_n - min Q_n, |mean Q_n|); NaN for
+    /// cycle 0.
     double flow_cyclic_error = 0.;
     /// max |P_periodic - P_n| / mean(P_periodic) over the cycle.
     double pointwise_error = 0.;

@@ -100,8 +100,28 @@ namespace kessel::threed
                std::shared_ptr<coupling::OutletModel> model);
 
     /// Distributes dofs, builds matrices, cap vectors; u = 0, p = 0.
+    /// set_inlet() and set_outlet() may also be called after setup() to
+    /// swap a cap's condition (a steady start, then the pulsatile run).
     void
     setup();
+
+    /**
+     * Replaces the solution by @p initial (4 components: velocity in cm/s,
+     * pressure in dyn/cm^2) interpolated at the nodes, with the no-slip and
+     * inlet values of the current time imposed on top; u_t = 0 (after
+     * setup()).
+     */
+    void
+    set_initial_condition(const dealii::Function<3> &initial);
+
+    /// Restarts the clock at @p time with step count 0 and u_t = 0, keeping
+    /// the solution (after a steady start).
+    void
+    reset_time(double time = 0.);
+
+    /// Changes the time step (s) for the following steps.
+    void
+    set_time_step(double time_step);
 
     /// Advances one time step; throws if Newton does not converge.
     StepReport
@@ -123,9 +143,11 @@ namespace kessel::threed
 
     /// Velocity (cm/s, components 0-2) and pressure (dyn/cm^2, component
     /// 3) of the current solution at @p points (collective: every rank
-    /// gets the values at its own points; points outside the mesh give 0).
+    /// gets the values at its own points; points outside the mesh give 0,
+    /// and false in @p inside if given).
     std::vector<dealii::Tensor<1, 4>>
-    evaluate(const std::vector<dealii::Point<3>> &points) const;
+    evaluate(const std::vector<dealii::Point<3>> &points,
+             std::vector<bool>                   *inside = nullptr) const;
 
     /// Writes velocity and pressure as PVTU (and appends to solution.pvd).
     void

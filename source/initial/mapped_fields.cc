@@ -1,0 +1,442 @@
+#include <deal.II/base/exceptions.h>
+#include <deal.II/numerics/rtree.h>
+
+#include <kessel/initial/mapped_fields.h>
+#include <kessel/network/vtk_io.h>
+
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLUnstructuredGridWriter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace kessel::initial
+{
+  namespace bgi = boost::geometry::index;
+
+  namespace
+  {
+    /// Linear interpolation of @p values at @p z on the nodes @p nodes.
+    double
+    interpolate(const std::vector<double> &nodes,
+                const std::vector<double> &values,
+                const double               z)
+    {
+      if (nodes.size() == 1 || z <= nodes.front())
+        return values.front();
+      if (z >= nodes.back())
+        return values.back();
+      const std::size_t k =
+        std::upper_bound(nodes.begin(), nodes.end(), z) - nodes.begin() - 1;
+      const double w = (z - nodes[k]) / (nodes[k + 1] - nodes[k]);
+      return (1. - w) * values[k] + w * values[k + 1];
+    }
+
+    /// The points g' of g's branch within its radius along the arc.
+    template <typename F>
+    void
+    for_window(const network::Centerline &centerline,
+               const CenterlineMap       &map,
+               const unsigned int         g,
+               const F                   &f)
+    {
+      const auto        &branch = centerline.branches[map.branch_of[g]];
+      const unsigned int o      = map.point_offset[map.branch_of[g]];
+      const unsigned int i      = map.sample_of[g];
+      const double       w      = branch.radius[i];
+      unsigned int       first = i, last = i;
+      while (first > 0 &&
+             branch.arc_length[i] - branch.arc_length[first - 1] <= w)
+        --first;
+      while (last + 1 < branch.points.size() &&
+             branch.arc_length[last + 1] - branch.arc_length[i] <= w)
+        ++last;
+      for (unsigned int j = first; j <= last; ++j)
+        f(o + j);
+    }
+  } // namespace
+
+
+
+  CenterlineState
+  sample_oned_solution(const network::Centerline                &centerline,
+                       const network::VesselNetwork             &network,
+                       const std::vector<oned::SegmentSolution> &segments,
+                       const CenterlineMap                      &map)
+  {
+    AssertThrow(segments.size() == network.segments.size(),
+                dealii::ExcMessage(
+                  "The 1D solution has " + std::to_string(segments.size()) +
+                  " segments, the network " +
+                  std::to_string(network.segments.size()) + "."));
+    CenterlineState state;
+    state.flow.assign(map.n_points(), 0.);
+    state.pressure.assign(map.n_points(), 0.);
+    std::vector<bool> found(map.n_points(), false);
+    for (unsigned int s = 0; s < network.segments.size(); ++s)
+      {
+        const auto        &v      = network.segments[s];
+        const auto        &branch = centerline.branches[v.branch];
+        const unsigned int o      = map.point_offset[v.branch];
+        for (std::size_t i = v.first_point; i <= v.last_point; ++i)
+          {
+            // A shared end sample belongs to the segment it starts.
+            if (found[o + i] && i == v.last_point)
+              continue;
+            const double z =
+              branch.arc_length[i] - branch.arc_length[v.first_point];
+            state.flow[o + i] = interpolate(segments[s].z, segments[s].flow, z);
+            state.pressure[o + i] =
+              interpolate(segments[s].z, segments[s].pressure, z);
+            found[o + i] = true;
+          }
+      }
+    for (unsigned int g = 0; g < map.n_points(); ++g)
+      AssertThrow(found[g],
+                  dealii::ExcMessage(
+                    "Centreline point " + std::to_string(map.sample_of[g]) +
+                    " of branch " +
+                    std::to_string(centerline.branches[map.branch_of[g]].id) +
+                    " lies in no segment of the 1D model."));
+    return state;
+  }
+
+
+
+  std::vector<dealii::Tensor<1, 4>>
+  mapped_fields(const network::VolumeMesh &mesh,
+                const network::Centerline &centerline,
+                const CenterlineMap       &map,
+                const CenterlineState     &state)
+  {
+    const unsigned int n        = mesh.points.size();
+    const unsigned int n_points = map.n_points();
+    const auto         at       = [&](const unsigned int g) {
+      struct Sample
+      {
+        double               area;
+        dealii::Tensor<1, 3> tangent;
+        double               arc;
+      };
+      const auto        &b = centerline.branches[map.branch_of[g]];
+      const unsigned int i = map.sample_of[g];
+      return Sample{b.area[i], b.tangent[i], b.arc_length[i]};
+    };
+
+    // The parabolic profile, rescaled to the 1D flow through the sections,
+    // then blended at junctions.
+    std::vector<dealii::Tensor<1, 4>> fields(n);
+    for (unsigned int j = 0; j < n; ++j)
+      {
+        const unsigned int g = map.point[j];
+        const auto         s = at(g);
+        const double       u = map.wall[j] ? 0. :
+                                             2. * state.flow[g] / s.area *
+                                         (1. - map.radial[j] * map.radial[j]);
+        for (unsigned int c = 0; c < 3; ++c)
+          fields[j][c] = u * s.tangent[c];
+        fields[j][3] = state.pressure[g];
+      }
+    // Flux of the profile through each point's plane (the point, normal to
+    // its tangent), exact for the linear interpolant on the tetrahedra (for
+    // hexahedra, their six corner tetrahedra) with a node at the points
+    // within one radius, cut by the plane within two radii of the point.
+    std::vector<std::vector<unsigned int>> cells_of(n_points);
+    const unsigned int                     v = mesh.vertices_per_cell;
+    for (unsigned int c = 0; c < mesh.n_cells(); ++c)
+      for (unsigned int a = 0; a < v; ++a)
+        {
+          auto &list = cells_of[map.point[mesh.cells[v * c + a]]];
+          if (list.empty() || list.back() != c)
+            list.push_back(c);
+        }
+    // The tetrahedra of a cell: itself, or the six of a hexahedron
+    // (deal.II's lexicographic vertex order).
+    static const unsigned int hex_tets[6][4] = {{0, 1, 3, 7},
+                                                {0, 1, 5, 7},
+                                                {0, 2, 3, 7},
+                                                {0, 2, 6, 7},
+                                                {0, 4, 5, 7},
+                                                {0, 4, 6, 7}};
+    static const unsigned int one_tet[1][4]  = {{0, 1, 2, 3}};
+    std::vector<unsigned int> stamp(mesh.n_cells(),
+                                    std::numeric_limits<unsigned int>::max());
+    const auto                plane_flux = [&](const unsigned int g) {
+      const auto             s = at(g);
+      const auto            &branch = centerline.branches[map.branch_of[g]];
+      const dealii::Point<3> x0 = branch.points[map.sample_of[g]];
+      const double           reach = 1.3 * branch.radius[map.sample_of[g]];
+      double                 flux = 0.;
+      // Centreline samples may be closer than the cells: the cells of the
+      // points within one radius.
+      std::vector<unsigned int> cells;
+      for_window(centerline, map, g, [&](const unsigned int k) {
+        for (const unsigned int c : cells_of[k])
+          if (stamp[c] != g)
+            {
+              stamp[c] = g;
+              cells.push_back(c);
+            }
+      });
+      for (const unsigned int c : cells)
+        for (unsigned int t = 0; t < (v == 8 ? 6u : 1u); ++t)
+          {
+            unsigned int ids[4];
+            double       phi[4];
+            for (unsigned int a = 0; a < 4; ++a)
+              {
+                ids[a] =
+                  mesh.cells[v * c + (v == 8 ? hex_tets[t][a] : one_tet[t][a])];
+                phi[a] = (mesh.points[ids[a]] - x0) * s.tangent;
+              }
+            // Edge crossings: position and u.t.
+            std::vector<std::pair<dealii::Point<3>, double>> cut;
+            for (unsigned int a = 0; a < 4; ++a)
+              for (unsigned int b = a + 1; b < 4; ++b)
+                if ((phi[a] < 0.) != (phi[b] < 0.))
+                  {
+                    const double w = phi[a] / (phi[a] - phi[b]);
+                    double       u = 0.;
+                    for (unsigned int k = 0; k < 3; ++k)
+                      u +=
+                        ((1. - w) * fields[ids[a]][k] + w * fields[ids[b]][k]) *
+                        s.tangent[k];
+                    cut.emplace_back(mesh.points[ids[a]] +
+                                       w * (mesh.points[ids[b]] -
+                                            mesh.points[ids[a]]),
+                                     u);
+                  }
+            if (cut.size() < 3 || cut[0].first.distance(x0) > reach)
+              continue;
+            if (cut.size() == 4)
+              {
+                // Order the quadrilateral around its centre.
+                dealii::Point<3> m;
+                for (const auto &p : cut)
+                  m += p.first / 4.;
+                const dealii::Tensor<1, 3> e1 = cut[0].first - m;
+                const dealii::Tensor<1, 3> e2 =
+                  dealii::cross_product_3d(s.tangent, e1);
+                std::sort(cut.begin(), cut.end(), [&](auto &p, auto &q) {
+                  return std::atan2((p.first - m) * e2, (p.first - m) * e1) <
+                         std::atan2((q.first - m) * e2, (q.first - m) * e1);
+                });
+              }
+            for (std::size_t k = 1; k + 1 < cut.size(); ++k)
+              {
+                const double area =
+                  0.5 *
+                  dealii::cross_product_3d(cut[k].first - cut[0].first,
+                                           cut[k + 1].first - cut[0].first)
+                    .norm();
+                flux += area *
+                        (cut[0].second + cut[k].second + cut[k + 1].second) /
+                        3.;
+              }
+          }
+      return flux;
+    };
+    // Each point's nodes scale by the ratio of the 1D flow to the point's
+    // plane flux; where that is out of [0.5, 2] (an incomplete plane at an
+    // end or a junction), by the mean ratio of the points within one radius
+    // along the branch.
+    std::vector<double> ratio(n_points, 0.);
+    for (unsigned int g = 0; g < n_points; ++g)
+      if (map.active[g])
+        {
+          const double f = plane_flux(g);
+          if (std::abs(f) > 0. && state.flow[g] / f >= 0.5 &&
+              state.flow[g] / f <= 2.)
+            ratio[g] = state.flow[g] / f;
+        }
+    std::vector<double> scale(n_points, 1.);
+    for (unsigned int g = 0; g < n_points; ++g)
+      {
+        if (ratio[g] > 0.)
+          {
+            scale[g] = ratio[g];
+            continue;
+          }
+        double       sum   = 0.;
+        unsigned int count = 0;
+        for_window(centerline, map, g, [&](const unsigned int k) {
+          if (ratio[k] > 0.)
+            {
+              sum += ratio[k];
+              ++count;
+            }
+        });
+        if (count > 0)
+          scale[g] = sum / count;
+      }
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int c = 0; c < 3; ++c)
+        fields[j][c] *= scale[map.point[j]];
+
+    // Junctions: smooth the velocity near every branch start with a
+    // parent, walls held at zero.
+    std::vector<std::pair<dealii::Point<3>, double>> junctions;
+    for (const auto &branch : centerline.branches)
+      if (branch.parent >= 0)
+        {
+          const dealii::Point<3> x = branch.points.front();
+          const double r = centerline.branches[branch.parent].radius.back();
+          if (std::none_of(junctions.begin(), junctions.end(), [&](auto &j) {
+                return j.first.distance(x) < 1e-9 * r;
+              }))
+            junctions.emplace_back(x, r);
+        }
+    if (!junctions.empty())
+      {
+        std::vector<unsigned int> blend;
+        for (unsigned int j = 0; j < n; ++j)
+          if (!map.wall[j] &&
+              std::any_of(junctions.begin(), junctions.end(), [&](auto &J) {
+                return mesh.points[j].distance(J.first) < J.second;
+              }))
+            blend.push_back(j);
+        const NodeGraph                   graph = node_graph(mesh);
+        std::vector<dealii::Tensor<1, 3>> updated(blend.size());
+        for (unsigned int sweep = 0; sweep < 5; ++sweep)
+          {
+            for (std::size_t b = 0; b < blend.size(); ++b)
+              {
+                const unsigned int   j = blend[b];
+                dealii::Tensor<1, 3> sum;
+                for (unsigned int c = 0; c < 3; ++c)
+                  sum[c] = fields[j][c];
+                for (unsigned int k = graph.offsets[j];
+                     k < graph.offsets[j + 1];
+                     ++k)
+                  for (unsigned int c = 0; c < 3; ++c)
+                    sum[c] += fields[graph.neighbours[k]][c];
+                updated[b] =
+                  sum / (1. + graph.offsets[j + 1] - graph.offsets[j]);
+              }
+            for (std::size_t b = 0; b < blend.size(); ++b)
+              for (unsigned int c = 0; c < 3; ++c)
+                fields[blend[b]][c] = updated[b][c];
+          }
+      }
+    return fields;
+  }
+
+
+
+  struct NodalFunction::Index
+  {
+    bgi::rtree<std::pair<dealii::Point<3>, unsigned int>, bgi::linear<16>> tree;
+  };
+
+
+
+  NodalFunction::NodalFunction(const std::vector<dealii::Point<3>>     &nodes,
+                               const std::vector<dealii::Tensor<1, 4>> &values)
+    : dealii::Function<3>(4)
+    , index(std::make_unique<Index>())
+    , data(values)
+  {
+    AssertThrow(nodes.size() == values.size() && !nodes.empty(),
+                dealii::ExcMessage("NodalFunction: one value per node."));
+    std::vector<std::pair<dealii::Point<3>, unsigned int>> entries;
+    for (unsigned int i = 0; i < nodes.size(); ++i)
+      entries.emplace_back(nodes[i], i);
+    index->tree = decltype(index->tree)(entries.begin(), entries.end());
+  }
+
+
+
+  NodalFunction::~NodalFunction() = default;
+
+
+
+  void
+  NodalFunction::vector_value(const dealii::Point<3> &p,
+                              dealii::Vector<double> &values) const
+  {
+    std::vector<std::pair<dealii::Point<3>, unsigned int>> hit;
+    index->tree.query(bgi::nearest(p, 1), std::back_inserter(hit));
+    for (unsigned int c = 0; c < 4; ++c)
+      values[c] = data[hit.front().second][c];
+  }
+
+
+
+  double
+  NodalFunction::value(const dealii::Point<3> &p,
+                       const unsigned int      component) const
+  {
+    dealii::Vector<double> v(4);
+    vector_value(p, v);
+    return v[component];
+  }
+
+
+
+  void
+  write_map(const std::string                       &filename,
+            const network::VolumeMesh               &mesh,
+            const network::Centerline               &centerline,
+            const CenterlineMap                     &map,
+            const std::vector<dealii::Tensor<1, 4>> &fields)
+  {
+    vtkNew<vtkPoints> points;
+    for (const auto &p : mesh.points)
+      points->InsertNextPoint(p[0], p[1], p[2]);
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(points);
+    grid->Allocate(mesh.n_cells());
+    const unsigned int v = mesh.vertices_per_cell;
+    for (unsigned int c = 0; c < mesh.n_cells(); ++c)
+      {
+        vtkIdType ids[8];
+        for (unsigned int i = 0; i < v; ++i)
+          ids[i] = mesh.cells[v * c + (v == 8 ? network::vtk_hex_order[i] : i)];
+        grid->InsertNextCell(v == 4 ? VTK_TETRA : VTK_HEXAHEDRON, v, ids);
+      }
+    vtkNew<vtkIntArray> id, branch;
+    id->SetName("CenterlineId");
+    branch->SetName("BranchId");
+    vtkNew<vtkDoubleArray> radial, area, pressure, tangent, velocity;
+    radial->SetName("RadialCoordinate");
+    area->SetName("SectionArea");
+    pressure->SetName("pressure");
+    tangent->SetName("Tangent");
+    tangent->SetNumberOfComponents(3);
+    velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    for (unsigned int j = 0; j < mesh.points.size(); ++j)
+      {
+        const unsigned int g = map.point[j];
+        const auto        &b = centerline.branches[map.branch_of[g]];
+        const unsigned int i = map.sample_of[g];
+        id->InsertNextValue(g);
+        branch->InsertNextValue(b.id);
+        radial->InsertNextValue(map.radial[j]);
+        area->InsertNextValue(b.area[i]);
+        tangent->InsertNextTuple3(b.tangent[i][0],
+                                  b.tangent[i][1],
+                                  b.tangent[i][2]);
+        velocity->InsertNextTuple3(fields[j][0], fields[j][1], fields[j][2]);
+        pressure->InsertNextValue(fields[j][3]);
+      }
+    for (vtkDataArray *a :
+         std::initializer_list<vtkDataArray *>{id.GetPointer(),
+                                               branch.GetPointer(),
+                                               radial.GetPointer(),
+                                               area.GetPointer(),
+                                               tangent.GetPointer(),
+                                               velocity.GetPointer(),
+                                               pressure.GetPointer()})
+      grid->GetPointData()->AddArray(a);
+    vtkNew<vtkXMLUnstructuredGridWriter> writer;
+    writer->SetInputData(grid);
+    network::write_vtk_xml(writer, filename);
+  }
+} // namespace kessel::initial

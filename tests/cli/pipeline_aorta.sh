@@ -1,0 +1,58 @@
+#!/bin/sh
+# The default demo, parameters/pipeline-aorta.prm (built-in aorta-like
+# model, four RCR outlets with tau/T = 2), through `kessel pipeline` with
+# Initial condition = compare. Asserts (Pfaller et al. 2021; the issue's
+# bounds, not exact counts):
+# - the 1D-mapped start reaches an asymptotic error <= 1 % in at most 2
+#   cycles; the steady start needs at least as many (on this coarse model
+#   both need 2: see doc/initial.md); the zero start at least as many as
+#   the steady one, and within 40 % of -(tau/T) ln 0.01 = 9.2 cycles;
+# - an independent `kessel periodicity` of each run's outlets.csv with its
+#   outlet_bcs.json agrees on the first converged cycle;
+# - the report (convergence.csv, cycles.csv, stages.csv, summary.md) is
+#   complete, and the plots exist when matplotlib is installed.
+set -e
+kessel=$1
+source_dir=$(dirname "$0")/../..
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cp "$source_dir/parameters/pipeline-aorta.prm" \
+   "$source_dir/parameters/pipe_inflow.flow" "$work/"
+"$kessel" pipeline "$work/pipeline-aorta.prm" > "$work/log.txt" 2>&1 ||
+  { tail -30 "$work/log.txt"; exit 1; }
+results="$work/pipeline-aorta-results"
+report="$results/report"
+cat "$report/convergence.csv"
+for f in cycles.csv stages.csv summary.md; do test -s "$report/$f"; done
+awk -F, 'NR > 1 { n[$1] = $2 }
+  END {
+    if (n["1d"] < 1 || n["1d"] > 2) { print "1d: " n["1d"] " cycles"; exit 1 }
+    if (n["steady"] < n["1d"]) { print "steady faster than 1d"; exit 1 }
+    if (n["zero"] < n["steady"]) { print "zero faster than steady"; exit 1 }
+    bound = 2.0 * log(100.)
+    if (n["zero"] < 0.6 * bound || n["zero"] > 1.4 * bound) {
+      print "zero: " n["zero"] " cycles, -(tau/T) ln 0.01 = " bound; exit 1 }
+    print "ordering and bounds hold: zero " n["zero"] ", steady " n["steady"] \
+          ", 1d " n["1d"] " cycles (-(tau/T) ln 0.01 = " bound ")" }' \
+  "$report/convergence.csv"
+for c in zero steady 1d; do
+  "$kessel" periodicity "$results/$c/outlets.csv" \
+    "$results/$c/outlet_bcs.json" --output "$work/check-$c" > /dev/null
+  # First cycle with every outlet's asymptotic error <= 1 %, from the
+  # independent analysis.
+  first=$(awk -F, 'NR > 1 { if ($8 > 0.01) bad[$2] = 1; seen[$2] = 1 }
+    END { for (k = 0; k in seen; ++k) if (!(k in bad)) { print k + 1; exit }
+          print -1 }' "$work/check-$c/periodicity.csv")
+  mine=$(awk -F, -v c="$c" '$1 == c { print $2 }' "$report/convergence.csv")
+  if [ "$first" != "$mine" ]; then
+    echo "$c: kessel periodicity says $first cycles, the pipeline $mine"
+    exit 1
+  fi
+done
+echo "kessel periodicity agrees on every run"
+if python3 -c 'import matplotlib' 2> /dev/null; then
+  for f in asymptotic_error.png outlet_pressures.png convergence.png; do
+    test -s "$report/$f"
+  done
+  echo "plots written"
+fi
