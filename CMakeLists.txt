@@ -71,3 +71,7 @@ add_executable(poiseuille-convergence EXCLUDE_FROM_ALL
                ${CMAKE_SOURCE_DIR}/contrib/benchmarks/poiseuille_convergence.cc)
 deal_ii_setup_target(poiseuille-convergence)
 target_link_libraries(poiseuille-convergence kessel)
+add_executable(map-benchmark EXCLUDE_FROM_ALL
+               ${CMAKE_SOURCE_DIR}/contrib/benchmarks/map_benchmark.cc)
+deal_ii_setup_target(map-benchmark)
+target_link_libraries(map-benchmark kessel)

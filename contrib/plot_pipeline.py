@@ -4,9 +4,9 @@
 usage: plot_pipeline.py REPORT_DIR
 
 Reads REPORT_DIR/cycles.csv and REPORT_DIR/convergence.csv and writes
-- asymptotic_error.png: the asymptotic error per outlet and cycle (log axis)
-  for each initial condition, with the tolerance;
-- outlet_pressures.png: the mean outlet pressure per cycle (mmHg);
+- asymptotic_error.png: the largest asymptotic error over the outlets per
+  cycle (log axis) for each start, with the 1 % line;
+- outlet_pressures.png: each outlet's cycle-mean pressure (mmHg);
 - convergence.png: cycles to the periodic state per initial condition
   (pressure and flow criteria), like Pfaller et al. (2021), Fig. 9.
 """
@@ -20,7 +20,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 DYN_PER_MMHG = 1333.22
-STYLE = {"zero": "-", "steady": "--", "1d": "-."}
 
 
 def read(path):
@@ -32,32 +31,48 @@ def main(report):
     rows = read(os.path.join(report, "cycles.csv"))
     conditions = list(dict.fromkeys(r["initial_condition"] for r in rows))
     outlets = list(dict.fromkeys(r["outlet"] for r in rows))
-    colours = {o: plt.cm.tab10(i % 10) for i, o in enumerate(outlets)}
 
-    for name, key, scale, label, log in (
-        ("asymptotic_error.png", "asymptotic_error", 100.0,
-         "asymptotic error (%)", True),
-        ("outlet_pressures.png", "mean_pressure", 1.0 / DYN_PER_MMHG,
-         "cycle-mean outlet pressure (mmHg)", False),
-    ):
-        fig, ax = plt.subplots(figsize=(7, 4.5))
+    # The largest asymptotic error over the outlets, per start and cycle.
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for c in conditions:
+        cycles = sorted({int(r["cycle"]) for r in rows
+                         if r["initial_condition"] == c})
+        worst = [max(float(r["asymptotic_error"]) for r in rows
+                     if r["initial_condition"] == c and int(r["cycle"]) == n)
+                 for n in cycles]
+        ax.plot([n + 1 for n in cycles], [100.0 * e for e in worst],
+                "--" if "newton" in c else "-", marker="o", markersize=4,
+                label=c)
+    ax.axhline(1.0, color="grey", linewidth=0.8)
+    ax.set_yscale("log")
+    ax.set_xlabel("cardiac cycle")
+    ax.set_ylabel("largest asymptotic error over the outlets (%)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(report, "asymptotic_error.png"), dpi=120)
+    plt.close(fig)
+
+    # Cycle-mean pressure of each outlet, one panel per outlet.
+    fig, axes = plt.subplots(len(outlets), 1, sharex=True,
+                             figsize=(7, 1.8 + 1.6 * len(outlets)))
+    if len(outlets) == 1:
+        axes = [axes]
+    for ax, o in zip(axes, outlets):
         for c in conditions:
-            for o in outlets:
-                data = [r for r in rows
-                        if r["initial_condition"] == c and r["outlet"] == o]
-                ax.plot([int(r["cycle"]) + 1 for r in data],
-                        [float(r[key]) * scale for r in data],
-                        STYLE.get(c, ":"), marker="o", markersize=3,
-                        color=colours[o], label=f"{c}: {o}")
-        if log:
-            ax.set_yscale("log")
-        ax.set_xlabel("cardiac cycle")
-        ax.set_ylabel(label)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7, ncol=max(1, len(conditions)))
-        fig.tight_layout()
-        fig.savefig(os.path.join(report, name), dpi=120)
-        plt.close(fig)
+            data = [r for r in rows
+                    if r["initial_condition"] == c and r["outlet"] == o]
+            ax.plot([int(r["cycle"]) + 1 for r in data],
+                    [float(r["mean_pressure"]) / DYN_PER_MMHG for r in data],
+                    "--" if "newton" in c else "-", marker="o", markersize=3,
+                    label=c)
+        ax.set_ylabel(f"{o}\n(mmHg)", fontsize=8)
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=7, ncol=3)
+    axes[-1].set_xlabel("cardiac cycle")
+    fig.tight_layout()
+    fig.savefig(os.path.join(report, "outlet_pressures.png"), dpi=120)
+    plt.close(fig)
 
     summary = read(os.path.join(report, "convergence.csv"))
     fig, ax = plt.subplots(figsize=(5, 3.5))

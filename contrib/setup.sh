@@ -40,8 +40,8 @@ case "$mode" in
   build) ;;
   demo)
     cd "$build_dir"
-    # The whole chain on the built-in aorta-like model, from three initial
-    # conditions (about 8 minutes on one core; report in
+    # The whole chain on the built-in aorta-like model, from six starts
+    # (about 8.5 minutes on one core; report in
     # parameters/pipeline-aorta-results/report/).
     ./kessel pipeline "$source_dir/parameters/pipeline-aorta.prm"
     ;;

@@ -7,6 +7,7 @@
 #include <kessel/base/atomic_file.h>
 #include <kessel/initial/oned_start.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -22,10 +23,13 @@ namespace kessel::apps
     prm.enter_subsection("Pipeline");
     prm.declare_entry("Initial condition",
                       "1d",
-                      dealii::Patterns::Selection("zero|steady|1d|compare"),
+                      dealii::Patterns::Selection(
+                        "zero|steady|1d|zero+newton|steady+newton|1d+newton|"
+                        "compare"),
                       "The 3D run's start (see Navier-Stokes / Initial "
-                      "condition), or compare: zero, steady and 1d in turn "
-                      "on the same mesh, with report/convergence.csv.");
+                      "condition; +newton: with the surrogate-Newton outlet "
+                      "state acceleration), or compare: all six in turn on "
+                      "the same mesh, with report/convergence.csv.");
     prm.declare_entry("Plots",
                       "true",
                       dealii::Patterns::Bool(),
@@ -101,11 +105,14 @@ namespace kessel::apps
       choice = prm.get("Initial condition");
     const bool plots = prm.get_bool("Plots");
     prm.leave_subsection();
-    AssertThrow(choice == "zero" || choice == "steady" || choice == "1d" ||
-                  choice == "compare",
+    const std::vector<std::string> all = {
+      "zero", "steady", "1d", "zero+newton", "steady+newton", "1d+newton"};
+    AssertThrow(choice == "compare" ||
+                  std::find(all.begin(), all.end(), choice) != all.end(),
                 dealii::ExcMessage("kessel pipeline: the initial condition '" +
                                    choice +
-                                   "' is not zero, steady, 1d or compare."));
+                                   "' is not zero, steady, 1d (each "
+                                   "optionally +newton) or compare."));
     AssertThrow(prm.get("Model") == "navier-stokes",
                 dealii::ExcMessage("kessel pipeline: " + filename +
                                    " must set Model = navier-stokes."));
@@ -115,8 +122,7 @@ namespace kessel::apps
     run.until_periodic                            = true;
     const std::string              base_directory = run.output_directory;
     const std::vector<std::string> conditions =
-      choice == "compare" ? std::vector<std::string>{"zero", "steady", "1d"} :
-                            std::vector<std::string>{choice};
+      choice == "compare" ? all : std::vector<std::string>{choice};
 
     const auto mpi = initialise_mpi();
     const bool root =
@@ -134,17 +140,20 @@ namespace kessel::apps
     dealii::Timer       total;
     for (const auto &condition : conditions)
       {
+        ThreeDRun         this_run = run;
+        const std::size_t plus     = condition.find('+');
+        this_run.initial_condition = condition.substr(0, plus);
+        this_run.outlet_acceleration =
+          plus == std::string::npos ? "none" : "surrogate-newton";
         print << "=== kessel pipeline: 3D run from the " << condition
               << " initial condition (" << base_directory << "/" << condition
               << "); stages: mesh, "
-              << (condition == "1d" ?
+              << (this_run.initial_condition == "1d" ?
                     "centreline, 1D model, periodic 1D, map, " :
-                  condition == "steady" ? "steady solve, " :
-                                          "")
+                  this_run.initial_condition == "steady" ? "steady solve, " :
+                                                           "")
               << "3D until periodic ===\n";
-        ThreeDRun this_run         = run;
-        this_run.initial_condition = condition;
-        this_run.output_directory  = base_directory + "/" + condition;
+        this_run.output_directory = base_directory + "/" + condition;
         Result        result;
         dealii::Timer timer;
         result.condition = condition;

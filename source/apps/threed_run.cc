@@ -3,6 +3,7 @@
 
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/initial/outlet_shooting.h>
 #include <kessel/network/vessel_network.h>
 #include <kessel/periodicity/monitor.h>
 #include <kessel/periodicity/report.h>
@@ -53,6 +54,13 @@ namespace kessel::apps
                       "20",
                       dealii::Patterns::Integer(1),
                       "Upper limit on the cycles of a run until periodic.");
+    prm.declare_entry("Outlet state acceleration",
+                      "none",
+                      dealii::Patterns::Selection("none|surrogate-newton"),
+                      "With Run until periodic: after every cycle, one Newton "
+                      "step on the RCR capacitor pressures (dyn/cm^2) with "
+                      "the cycle map of the outlets' star network as the "
+                      "Jacobian (doc/initial.md), or none.");
     prm.enter_subsection("Inflow");
     prm.declare_entry("Face",
                       "inlet",
@@ -160,6 +168,7 @@ namespace kessel::apps
     until_periodic        = prm.get_bool("Run until periodic");
     periodicity_tolerance = prm.get_double("Periodicity tolerance");
     maximum_cycles        = prm.get_integer("Maximum number of cardiac cycles");
+    outlet_acceleration   = prm.get("Outlet state acceleration");
     prm.enter_subsection("Inflow");
     inlet_name  = prm.get("Face");
     inflow_file = prm.get("File");
@@ -352,8 +361,10 @@ namespace kessel::apps
     // Running until periodic: a periodicity monitor on the RCR caps,
     // consulted after every cycle (on every rank, so that all stop alike);
     // checked before anything is written.
-    std::optional<periodicity::Monitor> monitor;
-    std::vector<unsigned int>           monitored;
+    std::optional<periodicity::Monitor>    monitor;
+    std::optional<initial::OutletShooting> shooting;
+    std::vector<coupling::RCROutlet *>     shot;
+    std::vector<unsigned int>              monitored;
     unsigned int steps_per_cycle = 0, total_steps = n_steps;
     if (until_periodic)
       {
@@ -384,11 +395,27 @@ namespace kessel::apps
           }
         monitor.emplace(outlets, period, periodicity_tolerance);
         total_steps = maximum_cycles * steps_per_cycle;
+        if (outlet_acceleration == "surrogate-newton" && !outlets.empty())
+          {
+            std::vector<lumped::RCRParameters> rcr;
+            for (const auto &o : outlets)
+              rcr.push_back(o.rcr);
+            shooting.emplace(rcr, period);
+            for (const unsigned int k : monitored)
+              for (const auto &[id, model] : simulation->outlets)
+                if (simulation->mesh.serial.faces.at(id).name ==
+                    solver.cap_names()[k])
+                  shot.push_back(
+                    dynamic_cast<coupling::RCROutlet *>(model.get()));
+          }
       }
 
-    dealii::Timer stage;
-    const auto    pc0             = apply_initial_condition(*simulation, print);
-    const double  initial_seconds = stage.wall_time();
+    dealii::Timer       stage;
+    const auto          pc0 = apply_initial_condition(*simulation, print);
+    std::vector<double> cycle_start;
+    for (const auto *rcr : shot)
+      cycle_start.push_back(rcr->capacitor_pressure());
+    const double initial_seconds = stage.wall_time();
     stage.restart();
     if (root)
       {
@@ -481,6 +508,22 @@ namespace kessel::apps
                   << "):\n"
                   << std::defaultfloat;
             periodicity::print_periodicity_report(a, print);
+            if (shooting && !periodic)
+              {
+                // One surrogate-Newton step on the capacitor pressures.
+                std::vector<double> end;
+                for (const auto *rcr : shot)
+                  end.push_back(rcr->capacitor_pressure());
+                cycle_start = shooting->step(cycle_start, end);
+                print << "Outlet state acceleration: capacitor pressures";
+                for (unsigned int k = 0; k < shot.size(); ++k)
+                  {
+                    shot[k]->set_capacitor_pressure(cycle_start[k]);
+                    print << ' ' << std::setprecision(6) << end[k] << " -> "
+                          << cycle_start[k];
+                  }
+                print << " dyn/cm^2\n" << std::defaultfloat;
+              }
           }
         if ((output_every > 0 && r.step % output_every == 0) ||
             n + 1 == total_steps || periodic)

@@ -13,6 +13,7 @@
 #include <vtkXMLUnstructuredGridWriter.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -38,18 +39,20 @@ namespace kessel::initial
       return (1. - w) * values[k] + w * values[k + 1];
     }
 
-    /// The points g' of g's branch within its radius along the arc.
+    /// The points g' of g's branch within @p width (default: its radius)
+    /// along the arc.
     template <typename F>
     void
     for_window(const network::Centerline &centerline,
                const CenterlineMap       &map,
                const unsigned int         g,
-               const F                   &f)
+               const F                   &f,
+               const double               width = -1.)
     {
       const auto        &branch = centerline.branches[map.branch_of[g]];
       const unsigned int o      = map.point_offset[map.branch_of[g]];
       const unsigned int i      = map.sample_of[g];
-      const double       w      = branch.radius[i];
+      const double       w      = width >= 0. ? width : branch.radius[i];
       unsigned int       first = i, last = i;
       while (first > 0 &&
              branch.arc_length[i] - branch.arc_length[first - 1] <= w)
@@ -145,8 +148,8 @@ namespace kessel::initial
       }
     // Flux of the profile through each point's plane (the point, normal to
     // its tangent), exact for the linear interpolant on the tetrahedra (for
-    // hexahedra, their six corner tetrahedra) with a node at the points
-    // within one radius, cut by the plane within two radii of the point.
+    // hexahedra, their six corner tetrahedra) cut by the plane within 1.3
+    // radii of the point.
     std::vector<std::vector<unsigned int>> cells_of(n_points);
     const unsigned int                     v = mesh.vertices_per_cell;
     for (unsigned int c = 0; c < mesh.n_cells(); ++c)
@@ -165,6 +168,20 @@ namespace kessel::initial
                                                 {0, 4, 5, 7},
                                                 {0, 4, 6, 7}};
     static const unsigned int one_tet[1][4]  = {{0, 1, 2, 3}};
+    std::vector<double>       diameter(n_points, 0.);
+    for (unsigned int g = 0; g < n_points; ++g)
+      {
+        for (const unsigned int c : cells_of[g])
+          for (unsigned int a = 0; a < v; ++a)
+            for (unsigned int b = a + 1; b < v; ++b)
+              diameter[g] =
+                std::max(diameter[g],
+                         mesh.points[mesh.cells[v * c + a]].distance(
+                           mesh.points[mesh.cells[v * c + b]]));
+        if (cells_of[g].empty())
+          diameter[g] =
+            centerline.branches[map.branch_of[g]].radius[map.sample_of[g]];
+      }
     std::vector<unsigned int> stamp(mesh.n_cells(),
                                     std::numeric_limits<unsigned int>::max());
     const auto                plane_flux = [&](const unsigned int g) {
@@ -174,72 +191,99 @@ namespace kessel::initial
       const double           reach = 1.3 * branch.radius[map.sample_of[g]];
       double                 flux = 0.;
       // Centreline samples may be closer than the cells: the cells of the
-      // points within one radius.
+      // points within the largest diameter of the point's own cells (a cell
+      // cut by the plane has a node that close to it).
       std::vector<unsigned int> cells;
-      for_window(centerline, map, g, [&](const unsigned int k) {
-        for (const unsigned int c : cells_of[k])
-          if (stamp[c] != g)
-            {
-              stamp[c] = g;
-              cells.push_back(c);
-            }
-      });
+      for_window(
+        centerline,
+        map,
+        g,
+        [&](const unsigned int k) {
+          for (const unsigned int c : cells_of[k])
+            if (stamp[c] != g)
+              {
+                stamp[c] = g;
+                cells.push_back(c);
+              }
+        },
+        diameter[g]);
+      using Cut = std::pair<dealii::Point<3>, double>;
       for (const unsigned int c : cells)
-        for (unsigned int t = 0; t < (v == 8 ? 6u : 1u); ++t)
-          {
-            unsigned int ids[4];
-            double       phi[4];
-            for (unsigned int a = 0; a < 4; ++a)
-              {
-                ids[a] =
-                  mesh.cells[v * c + (v == 8 ? hex_tets[t][a] : one_tet[t][a])];
-                phi[a] = (mesh.points[ids[a]] - x0) * s.tangent;
-              }
-            // Edge crossings: position and u.t.
-            std::vector<std::pair<dealii::Point<3>, double>> cut;
-            for (unsigned int a = 0; a < 4; ++a)
-              for (unsigned int b = a + 1; b < 4; ++b)
-                if ((phi[a] < 0.) != (phi[b] < 0.))
-                  {
-                    const double w = phi[a] / (phi[a] - phi[b]);
-                    double       u = 0.;
-                    for (unsigned int k = 0; k < 3; ++k)
-                      u +=
-                        ((1. - w) * fields[ids[a]][k] + w * fields[ids[b]][k]) *
-                        s.tangent[k];
-                    cut.emplace_back(mesh.points[ids[a]] +
-                                       w * (mesh.points[ids[b]] -
-                                            mesh.points[ids[a]]),
-                                     u);
-                  }
-            if (cut.size() < 3 || cut[0].first.distance(x0) > reach)
-              continue;
-            if (cut.size() == 4)
-              {
-                // Order the quadrilateral around its centre.
-                dealii::Point<3> m;
-                for (const auto &p : cut)
-                  m += p.first / 4.;
-                const dealii::Tensor<1, 3> e1 = cut[0].first - m;
-                const dealii::Tensor<1, 3> e2 =
-                  dealii::cross_product_3d(s.tangent, e1);
-                std::sort(cut.begin(), cut.end(), [&](auto &p, auto &q) {
-                  return std::atan2((p.first - m) * e2, (p.first - m) * e1) <
-                         std::atan2((q.first - m) * e2, (q.first - m) * e1);
-                });
-              }
-            for (std::size_t k = 1; k + 1 < cut.size(); ++k)
-              {
-                const double area =
-                  0.5 *
-                  dealii::cross_product_3d(cut[k].first - cut[0].first,
-                                           cut[k + 1].first - cut[0].first)
-                    .norm();
-                flux += area *
-                        (cut[0].second + cut[k].second + cut[k + 1].second) /
-                        3.;
-              }
-          }
+        {
+          // Most cells of the window lie on one side of the plane.
+          double cell_phi[8];
+          bool   below = false, above = false;
+          for (unsigned int a = 0; a < v; ++a)
+            {
+              cell_phi[a] =
+                (mesh.points[mesh.cells[v * c + a]] - x0) * s.tangent;
+              (cell_phi[a] < 0. ? below : above) = true;
+            }
+          if (!(below && above))
+            continue;
+          for (unsigned int t = 0; t < (v == 8 ? 6u : 1u); ++t)
+            {
+              unsigned int ids[4];
+              double       phi[4];
+              for (unsigned int a = 0; a < 4; ++a)
+                {
+                  const unsigned int local =
+                    v == 8 ? hex_tets[t][a] : one_tet[t][a];
+                  ids[a] = mesh.cells[v * c + local];
+                  phi[a] = cell_phi[local];
+                }
+              // Edge crossings: position and u.t, with the edge's corners.
+              std::array<Cut, 4>                           cut;
+              std::array<std::pair<unsigned, unsigned>, 4> edge;
+              unsigned int                                 n_cut = 0;
+              for (unsigned int a = 0; a < 4; ++a)
+                for (unsigned int b = a + 1; b < 4; ++b)
+                  if ((phi[a] < 0.) != (phi[b] < 0.))
+                    {
+                      const double w = phi[a] / (phi[a] - phi[b]);
+                      double       u = 0.;
+                      for (unsigned int k = 0; k < 3; ++k)
+                        u += ((1. - w) * fields[ids[a]][k] +
+                              w * fields[ids[b]][k]) *
+                             s.tangent[k];
+                      edge[n_cut]  = {a, b};
+                      cut[n_cut++] = {mesh.points[ids[a]] +
+                                        w * (mesh.points[ids[b]] -
+                                             mesh.points[ids[a]]),
+                                      u};
+                    }
+              if (n_cut < 3 || cut[0].first.distance(x0) > reach)
+                continue;
+              if (n_cut == 4)
+                {
+                  // A quadrilateral: its corners in cyclic order, the edge
+                  // opposite to the first one (no shared corner) third.
+                  const auto shares = [&](const unsigned i, const unsigned j) {
+                    return edge[i].first == edge[j].first ||
+                           edge[i].first == edge[j].second ||
+                           edge[i].second == edge[j].first ||
+                           edge[i].second == edge[j].second;
+                  };
+                  for (unsigned int k = 1; k < 4; ++k)
+                    if (!shares(0, k))
+                      {
+                        std::swap(cut[k], cut[2]);
+                        std::swap(edge[k], edge[2]);
+                      }
+                }
+              for (unsigned int k = 1; k + 1 < n_cut; ++k)
+                {
+                  const double area =
+                    0.5 *
+                    dealii::cross_product_3d(cut[k].first - cut[0].first,
+                                             cut[k + 1].first - cut[0].first)
+                      .norm();
+                  flux += area *
+                          (cut[0].second + cut[k].second + cut[k + 1].second) /
+                          3.;
+                }
+            }
+        }
       return flux;
     };
     // Each point's nodes scale by the ratio of the 1D flow to the point's

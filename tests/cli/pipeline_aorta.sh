@@ -7,6 +7,9 @@
 #   cycles; the steady start needs at least as many (on this coarse model
 #   both need 2: see doc/initial.md); the zero start at least as many as
 #   the steady one, and within 40 % of -(tau/T) ln 0.01 = 9.2 cycles;
+# - with the surrogate-Newton outlet step (zero+newton, steady+newton,
+#   1d+newton), every start within 1 % in at most 3 cycles, and zero+newton
+#   at least twice as fast as zero (measured: 3 against 10);
 # - an independent `kessel periodicity` of each run's outlets.csv with its
 #   outlet_bcs.json agrees on the first converged cycle;
 # - the report (convergence.csv, cycles.csv, stages.csv, summary.md) is
@@ -32,10 +35,16 @@ awk -F, 'NR > 1 { n[$1] = $2 }
     bound = 2.0 * log(100.)
     if (n["zero"] < 0.6 * bound || n["zero"] > 1.4 * bound) {
       print "zero: " n["zero"] " cycles, -(tau/T) ln 0.01 = " bound; exit 1 }
+    for (c in n) if (c ~ /newton/ && (n[c] < 1 || n[c] > 3)) {
+      print c ": " n[c] " cycles"; exit 1 }
+    if (2 * n["zero+newton"] > n["zero"]) {
+      print "zero+newton " n["zero+newton"] " vs zero " n["zero"]; exit 1 }
     print "ordering and bounds hold: zero " n["zero"] ", steady " n["steady"] \
-          ", 1d " n["1d"] " cycles (-(tau/T) ln 0.01 = " bound ")" }' \
+          ", 1d " n["1d"] ", zero+newton " n["zero+newton"] \
+          ", steady+newton " n["steady+newton"] ", 1d+newton " n["1d+newton"] \
+          " cycles (-(tau/T) ln 0.01 = " bound ")" }' \
   "$report/convergence.csv"
-for c in zero steady 1d; do
+for c in zero steady 1d zero+newton steady+newton 1d+newton; do
   "$kessel" periodicity "$results/$c/outlets.csv" \
     "$results/$c/outlet_bcs.json" --output "$work/check-$c" > /dev/null
   # First cycle with every outlet's asymptotic error <= 1 %, from the
@@ -50,7 +59,7 @@ for c in zero steady 1d; do
   fi
 done
 echo "kessel periodicity agrees on every run"
-if python3 -c 'import matplotlib' 2> /dev/null; then
+if /usr/bin/python3 -c 'import matplotlib' 2> /dev/null; then
   for f in asymptotic_error.png outlet_pressures.png convergence.png; do
     test -s "$report/$f"
   done

@@ -113,7 +113,10 @@ namespace kessel::apps
     bool                   until_periodic        = false;
     double                 periodicity_tolerance = 0.01;
     unsigned int           maximum_cycles        = 20;
-    unsigned int           output_every          = 0;
+    /// none or surrogate-newton (initial::OutletShooting after every
+    /// cycle of a run until periodic).
+    std::string  outlet_acceleration = "none";
+    unsigned int output_every        = 0;
     /// Initial condition: zero, steady or 1d.
     std::string  initial_condition = "zero";
     std::string  centerline_file;

@@ -1,0 +1,49 @@
+#ifndef KESSEL_INITIAL_OUTLET_SHOOTING_H
+#define KESSEL_INITIAL_OUTLET_SHOOTING_H
+
+#include <deal.II/lac/full_matrix.h>
+
+#include <kessel/lumped/windkessel.h>
+
+#include <vector>
+
+namespace kessel::initial
+{
+  /**
+   * Surrogate-Newton shooting of the outlet capacitor pressures (Kessel's
+   * own, METHODS.md "Outlet-state shooting"). In a rigid-wall model the slow
+   * states are the m RCR capacitor pressures P; one cycle maps them affinely,
+   * P_end = A P_start + b. After each cycle one Newton step on
+   * F(P) = P_end(P) - P with a surrogate's Jacobian,
+   *   P <- P + (I - A_s)^{-1} (P_end - P),
+   * replaces the capacitor pressures. The surrogate is the star network of
+   * the outlet RCRs around one node (the rigid vessel's resistance is small
+   * against the proximal resistances; incompressible, so the inflow only
+   * enters b): C_k dP_k/dt = (P_0 - P_k)/Rp_k - (P_k - Pd_k)/Rd_k with
+   * sum_k (P_0 - P_k)/Rp_k = Q_in; A_s = exp(M T) of its homogeneous part,
+   * by RK4 over one period for each unit vector. The naive jump of every
+   * P_k to its own limit cycle is unstable for tau/T > 1.44 (outlets trade
+   * flow); this step is not.
+   */
+  class OutletShooting
+  {
+  public:
+    OutletShooting(const std::vector<lumped::RCRParameters> &outlets,
+                   double                                    period);
+
+    /// The capacitor pressures (dyn/cm^2) for the next cycle from those at
+    /// the start and the end of the last one.
+    std::vector<double>
+    step(const std::vector<double> &start,
+         const std::vector<double> &end) const;
+
+    /// The surrogate's cycle map A_s.
+    const dealii::FullMatrix<double> &
+    cycle_map() const;
+
+  private:
+    dealii::FullMatrix<double> map, newton;
+  };
+} // namespace kessel::initial
+
+#endif
