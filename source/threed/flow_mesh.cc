@@ -60,7 +60,9 @@ namespace kessel::threed
     surface_file = prm.get("Surface file");
     if (!surface_file.empty())
       surface_file = base::resolve_path(surface_file, directory);
-    face_names      = prm.get("Face names");
+    face_names = prm.get("Face names");
+    if (!face_names.empty())
+      face_names = base::resolve_path(face_names, directory);
     hex_refinements = prm.get_integer("Hex refinements");
     prm.leave_subsection();
   }
