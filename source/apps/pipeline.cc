@@ -5,6 +5,7 @@
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/mpi_session.h>
 #include <kessel/initial/oned_start.h>
 
 #include <algorithm>
@@ -42,22 +43,6 @@ namespace kessel::apps
 
   namespace
   {
-    /// MPI for the whole command unless the launcher started it (the 3D
-    /// runs need it even on one rank; one session for all of them).
-    std::unique_ptr<dealii::Utilities::MPI::MPI_InitFinalize>
-    initialise_mpi()
-    {
-      if (dealii::Utilities::MPI::job_supports_mpi())
-        return nullptr;
-      static int    argc   = 1;
-      static char   name[] = "kessel";
-      static char  *args[] = {name, nullptr};
-      static char **argv   = args;
-      return std::make_unique<dealii::Utilities::MPI::MPI_InitFinalize>(argc,
-                                                                        argv,
-                                                                        1);
-    }
-
     /// 1-based count of cycles up to the first whose value is <= @p tol;
     /// -1 if none.
     int
@@ -124,7 +109,7 @@ namespace kessel::apps
     const std::vector<std::string> conditions =
       choice == "compare" ? all : std::vector<std::string>{choice};
 
-    const auto mpi = initialise_mpi();
+    const auto mpi = base::initialise_mpi();
     const bool root =
       dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
     std::ofstream devnull;
@@ -276,7 +261,7 @@ namespace kessel::apps
     prm.parse_input(arguments[0]);
     ThreeDRun run;
     run.parse_parameters(prm, base::directory_of(arguments[0]));
-    const auto mpi = initialise_mpi();
+    const auto mpi = base::initialise_mpi();
     AssertThrow(dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_SELF) == 1,
                 dealii::ExcMessage("kessel map runs on one rank."));
     dealii::Timer timer;

@@ -3,6 +3,7 @@
 
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/mpi_session.h>
 #include <kessel/initial/outlet_shooting.h>
 #include <kessel/network/vessel_network.h>
 #include <kessel/periodicity/monitor.h>
@@ -340,16 +341,7 @@ namespace kessel::apps
   int
   ThreeDRun::run(std::ostream &log, Statistics *statistics) const
   {
-    // The 3D solver needs MPI (Trilinos, p4est) even on one rank.
-    std::optional<dealii::Utilities::MPI::MPI_InitFinalize> mpi;
-    if (!dealii::Utilities::MPI::job_supports_mpi())
-      {
-        static int    argc   = 1;
-        static char   name[] = "kessel";
-        static char  *args[] = {name, nullptr};
-        static char **argv   = args;
-        mpi.emplace(argc, argv, 1);
-      }
+    const auto     mpi  = base::initialise_mpi();
     const MPI_Comm comm = MPI_COMM_WORLD;
     const bool     root = dealii::Utilities::MPI::this_mpi_process(comm) == 0;
     std::ofstream  devnull;

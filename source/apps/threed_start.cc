@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <kessel/apps/threed_run.h>
+#include <kessel/base/mpi_session.h>
 #include <kessel/initial/oned_start.h>
 #include <kessel/initial/steady_start.h>
 #include <kessel/network/builtin_models.h>
@@ -25,28 +26,6 @@ namespace kessel::apps
       for (std::size_t i = 0; i + 1 < t.size(); ++i)
         sum += 0.5 * (q[i] + q[i + 1]) * (t[i + 1] - t[i]);
       return sum / (t.back() - t.front());
-    }
-
-    /// Rank 0 runs @p work; its exception, if any, is rethrown on every
-    /// rank (so that no rank waits forever for a failed one).
-    template <typename F>
-    void
-    on_root(const MPI_Comm comm, const F &work)
-    {
-      std::string error;
-      if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-        try
-          {
-            work();
-          }
-        catch (const std::exception &e)
-          {
-            error = e.what();
-            if (error.empty())
-              error = "unknown error";
-          }
-      error = dealii::Utilities::MPI::broadcast(comm, error, 0);
-      AssertThrow(error.empty(), dealii::ExcMessage(error));
     }
   } // namespace
 
@@ -173,7 +152,7 @@ namespace kessel::apps
     const auto         &serial = simulation.mesh.serial;
     std::vector<double> values(4 * serial.points.size());
     std::vector<double> capacitors(rcrs.size());
-    on_root(comm, [&]() {
+    base::on_root(comm, [&]() {
       const auto options = oned_start_options();
       const auto start =
         initial::compute_oned_start(serial, initial_centerline(), options, log);

@@ -151,7 +151,8 @@ namespace kessel::initial
     // Region growing: a node of the next layer takes the point of its
     // nearest neighbour in the current layer; the layer is marked only
     // once complete, so that nodes of the same layer never feed each other.
-    const NodeGraph           graph = node_graph(mesh);
+    map.graph                       = node_graph(mesh);
+    const NodeGraph          &graph = map.graph;
     std::vector<unsigned int> in_layer(n, none);
     for (const unsigned int i : layer)
       in_layer[i] = 0;

@@ -345,7 +345,7 @@ namespace kessel::initial
                 return mesh.points[j].distance(J.first) < J.second;
               }))
             blend.push_back(j);
-        const NodeGraph                   graph = node_graph(mesh);
+        const NodeGraph                  &graph = map.graph;
         std::vector<dealii::Tensor<1, 3>> updated(blend.size());
         for (unsigned int sweep = 0; sweep < 5; ++sweep)
           {

@@ -5,6 +5,7 @@
 #include <deal.II/grid/tria_description.h>
 
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/mpi_session.h>
 #include <kessel/network/surface.h>
 #include <kessel/network/triangulation.h>
 #include <kessel/threed/flow_mesh.h>
@@ -158,43 +159,31 @@ namespace kessel::threed
         return mesh;
       }
 
-    // Tetrahedra: rank 0 reads or meshes, every rank partitions the same
-    // serial triangulation, each keeps its part.
-    std::string error;
-    if (dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      try
+    // Tetrahedra: rank 0 reads or meshes (every rank fails with its message
+    // instead of waiting for a mesh), every rank partitions the same serial
+    // triangulation, each keeps its part.
+    base::on_root(comm, [&]() {
+      if (network::is_builtin_model(source.source))
         {
-          if (network::is_builtin_model(source.source))
-            {
-              auto geometry  = source.geometry;
-              geometry.model = source.source;
-              mesh.serial    = network::mesh_builtin(geometry, source.meshing);
-              for (const auto &[id, info] : names)
-                mesh.serial.faces[id] = info;
-            }
-          else if (source.source.size() > 4 &&
-                   source.source.substr(source.source.size() - 4) == ".vtp")
-            // A faced surface (ModelFaceID, .mdl names): mesh it.
-            mesh.serial =
-              network::mesh_surface(network::read_surface(source.source, names),
-                                    source.meshing);
-          else
-            mesh.serial = network::read_volume_mesh(source.source,
-                                                    source.surface_file,
-                                                    names);
-          AssertThrow(mesh.serial.vertices_per_cell == 4 ||
-                        mesh.serial.vertices_per_cell == 8,
-                      dealii::ExcMessage("Unsupported cell type."));
+          auto geometry  = source.geometry;
+          geometry.model = source.source;
+          mesh.serial    = network::mesh_builtin(geometry, source.meshing);
+          for (const auto &[id, info] : names)
+            mesh.serial.faces[id] = info;
         }
-      catch (const std::exception &e)
-        {
-          error = e.what();
-        }
-    // Every rank fails with rank 0's message instead of waiting for a mesh.
-    if (dealii::Utilities::MPI::n_mpi_processes(comm) > 1)
-      error = dealii::Utilities::MPI::broadcast(comm, error, 0);
-    if (!error.empty())
-      throw std::runtime_error(error);
+      else if (source.source.size() > 4 &&
+               source.source.substr(source.source.size() - 4) == ".vtp")
+        // A faced surface (ModelFaceID, .mdl names): mesh it.
+        mesh.serial =
+          network::mesh_surface(network::read_surface(source.source, names),
+                                source.meshing);
+      else
+        mesh.serial =
+          network::read_volume_mesh(source.source, source.surface_file, names);
+      AssertThrow(mesh.serial.vertices_per_cell == 4 ||
+                    mesh.serial.vertices_per_cell == 8,
+                  dealii::ExcMessage("Unsupported cell type."));
+    });
     broadcast(mesh.serial, comm);
     mesh.simplex = mesh.serial.vertices_per_cell == 4;
 

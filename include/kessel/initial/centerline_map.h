@@ -12,6 +12,12 @@
 
 namespace kessel::initial
 {
+  /// The nodes sharing a cell with each node (compressed rows).
+  struct NodeGraph
+  {
+    std::vector<unsigned int> offsets, neighbours;
+  };
+
   /**
    * Which centreline point every node of a volume mesh belongs to, and where
    * it sits in that point's section (Pfaller et al. 2021, Algorithm 1).
@@ -32,6 +38,8 @@ namespace kessel::initial
     /// lumen do not).
     std::vector<unsigned int> point_offset, branch_of, sample_of;
     std::vector<bool>         active;
+    /// The node graph the growth ran on (mapped_fields() blends on it).
+    NodeGraph graph;
     /// Region growing statistics.
     unsigned int n_seeds = 0, n_layers = 0;
 
@@ -63,12 +71,6 @@ namespace kessel::initial
   CenterlineMap
   map_centerline(const network::VolumeMesh &mesh,
                  const network::Centerline &centerline);
-
-  /// The nodes sharing a cell with each node (compressed rows).
-  struct NodeGraph
-  {
-    std::vector<unsigned int> offsets, neighbours;
-  };
 
   NodeGraph
   node_graph(const network::VolumeMesh &mesh);
