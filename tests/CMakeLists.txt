@@ -24,3 +24,11 @@ add_test(NAME cli/pipeline_aorta
 add_test(NAME cli/example_3d
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_3d.sh
           $<TARGET_FILE:kessel-bin>)
+add_test(NAME cli/bad_inputs
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh
+          $<TARGET_FILE:kessel-bin>)
+set_tests_properties(cli/bad_inputs PROPERTIES
+  ENVIRONMENT "KESSEL_SHARED_DATA=${KESSEL_SHARED_DATA}")
+add_test(NAME cli/reproducible
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproducible.sh
+          $<TARGET_FILE:kessel-bin>)

@@ -3,6 +3,7 @@
 
 #include <kessel/apps/lumped_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/run_info.h>
 #include <kessel/base/table.h>
 #include <kessel/lumped/output.h>
 #include <kessel/lumped/simulator.h>
@@ -208,6 +209,7 @@ namespace kessel::apps
   int
   LumpedRun::run(std::ostream &log) const
   {
+    base::print_run_header(1);
     auto model = read_model(input_file);
     if (number_of_cycles > 0)
       model->parameters.number_of_cardiac_cycles = number_of_cycles;
@@ -230,6 +232,11 @@ namespace kessel::apps
     print_summary(*model, results, log);
 
     std::filesystem::create_directories(output_directory);
+    if (!used_parameters.empty())
+      base::write_used_parameters(output_directory,
+                                  used_parameters,
+                                  parameter_file,
+                                  1);
     std::ostringstream csv;
     {
       base::AtomicFile file(output_directory + "/zerod.csv");

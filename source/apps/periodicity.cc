@@ -2,6 +2,7 @@
 
 #include <kessel/apps/periodicity.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/error_context.h>
 #include <kessel/base/table.h>
 #include <kessel/periodicity/outlet_models.h>
 #include <kessel/periodicity/report.h>
@@ -97,12 +98,14 @@ namespace kessel::apps
                                        std::to_string(i + 2) +
                                        " has an empty or non-numeric value."));
 
-    const auto analysis =
-      periodicity::analyse(time,
-                           outlets,
-                           models.period,
-                           tolerance,
-                           std::isnan(t_start) ? time.front() : t_start);
+    // Errors in the history (times, cycles) name the results file.
+    const auto analysis = base::in_context_of(files[0], [&]() {
+      return periodicity::analyse(time,
+                                  outlets,
+                                  models.period,
+                                  tolerance,
+                                  std::isnan(t_start) ? time.front() : t_start);
+    });
 
     std::filesystem::create_directories(output);
     {

@@ -5,7 +5,9 @@
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/error_context.h>
 #include <kessel/base/mpi_session.h>
+#include <kessel/base/run_info.h>
 #include <kessel/initial/oned_start.h>
 
 #include <algorithm>
@@ -63,6 +65,16 @@ namespace kessel::apps
 
 
 
+  namespace
+  {
+    int
+    run_pipeline(const std::vector<std::string> &arguments, std::ostream &log);
+    int
+    run_map(const std::vector<std::string> &arguments, std::ostream &log);
+  } // namespace
+
+
+
   int
   pipeline_command(const std::vector<std::string> &arguments, std::ostream &log)
   {
@@ -70,180 +82,8 @@ namespace kessel::apps
                 dealii::ExcMessage("usage: kessel pipeline FILE.prm "
                                    "[--initial-condition "
                                    "zero|steady|1d|compare]"));
-    const std::string filename = arguments[0];
-    std::string       choice;
-    for (std::size_t i = 1; i < arguments.size(); ++i)
-      if (arguments[i] == "--initial-condition" && i + 1 < arguments.size())
-        choice = arguments[++i];
-      else
-        AssertThrow(false,
-                    dealii::ExcMessage("kessel pipeline: unknown argument '" +
-                                       arguments[i] + "'."));
-    AssertThrow(std::filesystem::exists(filename),
-                dealii::ExcMessage("The parameter file '" + filename +
-                                   "' does not exist."));
-    dealii::ParameterHandler prm;
-    declare_parameters(prm);
-    prm.parse_input(filename);
-    prm.enter_subsection("Pipeline");
-    if (choice.empty())
-      choice = prm.get("Initial condition");
-    const bool plots = prm.get_bool("Plots");
-    prm.leave_subsection();
-    const std::vector<std::string> all = {
-      "zero", "steady", "1d", "zero+newton", "steady+newton", "1d+newton"};
-    AssertThrow(choice == "compare" ||
-                  std::find(all.begin(), all.end(), choice) != all.end(),
-                dealii::ExcMessage("kessel pipeline: the initial condition '" +
-                                   choice +
-                                   "' is not zero, steady, 1d (each "
-                                   "optionally +newton) or compare."));
-    AssertThrow(prm.get("Model") == "navier-stokes",
-                dealii::ExcMessage("kessel pipeline: " + filename +
-                                   " must set Model = navier-stokes."));
-
-    ThreeDRun run;
-    run.parse_parameters(prm, base::directory_of(filename));
-    run.until_periodic                            = true;
-    const std::string              base_directory = run.output_directory;
-    const std::vector<std::string> conditions =
-      choice == "compare" ? all : std::vector<std::string>{choice};
-
-    const auto mpi = base::initialise_mpi();
-    const bool root =
-      dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-    std::ofstream devnull;
-    std::ostream &print = root ? log : devnull;
-
-    struct Result
-    {
-      std::string           condition;
-      ThreeDRun::Statistics statistics;
-      double                wall = 0.;
-    };
-    std::vector<Result> results;
-    dealii::Timer       total;
-    for (const auto &condition : conditions)
-      {
-        ThreeDRun         this_run = run;
-        const std::size_t plus     = condition.find('+');
-        this_run.initial_condition = condition.substr(0, plus);
-        this_run.outlet_acceleration =
-          plus == std::string::npos ? "none" : "surrogate-newton";
-        print << "=== kessel pipeline: 3D run from the " << condition
-              << " initial condition (" << base_directory << "/" << condition
-              << "); stages: mesh, "
-              << (this_run.initial_condition == "1d" ?
-                    "centreline, 1D model, periodic 1D, map, " :
-                  this_run.initial_condition == "steady" ? "steady solve, " :
-                                                           "")
-              << "3D until periodic ===\n";
-        this_run.output_directory = base_directory + "/" + condition;
-        Result        result;
-        dealii::Timer timer;
-        result.condition = condition;
-        AssertThrow(this_run.run(print, &result.statistics) == 0,
-                    dealii::ExcMessage("kessel pipeline: the " + condition +
-                                       " run failed."));
-        result.wall = timer.wall_time();
-        print << "=== " << condition << ": "
-              << (result.statistics.periodic ? "periodic" : "NOT periodic")
-              << " after " << result.statistics.cycles << " cycles, "
-              << std::fixed << std::setprecision(1) << result.wall
-              << " s (elapsed " << total.wall_time() << " s) ===\n"
-              << std::defaultfloat;
-        results.push_back(std::move(result));
-      }
-
-    if (!root)
-      return 0;
-    const std::string report = base_directory + "/report";
-    std::filesystem::create_directories(report);
-    const double tolerance = run.periodicity_tolerance;
-    {
-      base::AtomicFile file(report + "/convergence.csv");
-      file.stream()
-        << "initial_condition,cycles_pressure,cycles_flow,wall_time_s\n";
-      for (const auto &r : results)
-        file.stream() << r.condition << ','
-                      << cycles_to(r.statistics.asymptotic_error, tolerance)
-                      << ',' << cycles_to(r.statistics.flow_error, tolerance)
-                      << ',' << std::fixed << std::setprecision(2) << r.wall
-                      << std::defaultfloat << '\n';
-      file.commit();
-    }
-    {
-      base::AtomicFile file(report + "/cycles.csv");
-      file.stream() << "initial_condition,cycle,outlet,mean_pressure,"
-                       "asymptotic_error\n"
-                    << std::setprecision(10);
-      for (const auto &r : results)
-        for (std::size_t k = 0; k < r.statistics.outlets.size(); ++k)
-          for (std::size_t n = 0; n < r.statistics.mean_pressure[k].size(); ++n)
-            file.stream() << r.condition << ',' << n << ','
-                          << r.statistics.outlets[k] << ','
-                          << r.statistics.mean_pressure[k][n] << ','
-                          << r.statistics.outlet_error[k][n] << '\n';
-      file.commit();
-    }
-    {
-      base::AtomicFile file(report + "/stages.csv");
-      file.stream() << "initial_condition,stage,wall_time_s\n"
-                    << std::fixed << std::setprecision(2);
-      for (const auto &r : results)
-        file.stream() << r.condition << ",mesh," << r.statistics.mesh_seconds
-                      << '\n'
-                      << r.condition << ",initial condition,"
-                      << r.statistics.initial_seconds << '\n'
-                      << r.condition << ",3D until periodic,"
-                      << r.statistics.solve_seconds << '\n';
-      file.commit();
-    }
-    std::ostringstream summary;
-    summary << "# Kessel pipeline: " << filename << "\n\n"
-            << "Cycles to the periodic state (asymptotic error and flow "
-               "cyclic error <= "
-            << tolerance * 100. << " %):\n\n"
-            << "| initial condition | cycles (pressure) | cycles (flow) | "
-               "mesh (s) | initial condition (s) | 3D (s) | total (s) |\n"
-            << "|---|---|---|---|---|---|---|\n"
-            << std::fixed << std::setprecision(1);
-    for (const auto &r : results)
-      summary << "| " << r.condition << " | "
-              << count_or_dash(
-                   cycles_to(r.statistics.asymptotic_error, tolerance))
-              << " | "
-              << count_or_dash(cycles_to(r.statistics.flow_error, tolerance))
-              << " | " << r.statistics.mesh_seconds << " | "
-              << r.statistics.initial_seconds << " | "
-              << r.statistics.solve_seconds << " | " << r.wall << " |\n";
-    summary << "\nFields (ParaView): ";
-    for (const auto &r : results)
-      summary << "`" << r.condition << "/solution.pvd` ";
-    summary << "\n";
-    {
-      base::AtomicFile file(report + "/summary.md");
-      file.stream() << summary.str();
-      file.commit();
-    }
-    print << summary.str();
-
-    if (plots)
-      {
-        const std::string script =
-          std::string(KESSEL_SOURCE_DIR) + "/contrib/plot_pipeline.py";
-        const std::string command =
-          "/usr/bin/python3 '" + script + "' '" + report + "'";
-        if (std::system(command.c_str()) == 0)
-          print << "Plots: " << report << "/asymptotic_error.png, " << report
-                << "/outlet_pressures.png\n";
-        else
-          print << "Warning: plotting failed (" << command
-                << "; needs python3-matplotlib); the CSV files are complete\n";
-      }
-    print << "Report in " << report << " (" << std::fixed
-          << std::setprecision(1) << total.wall_time() << " s in total)\n";
-    return 0;
+    return base::in_context_of(arguments[0],
+                               [&]() { return run_pipeline(arguments, log); });
   }
 
 
@@ -253,31 +93,237 @@ namespace kessel::apps
   {
     AssertThrow(arguments.size() == 1,
                 dealii::ExcMessage("usage: kessel map FILE.prm"));
-    AssertThrow(std::filesystem::exists(arguments[0]),
-                dealii::ExcMessage("The parameter file '" + arguments[0] +
-                                   "' does not exist."));
-    dealii::ParameterHandler prm;
-    declare_parameters(prm);
-    prm.parse_input(arguments[0]);
-    ThreeDRun run;
-    run.parse_parameters(prm, base::directory_of(arguments[0]));
-    const auto mpi = base::initialise_mpi();
-    AssertThrow(dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_SELF) == 1,
-                dealii::ExcMessage("kessel map runs on one rank."));
-    dealii::Timer timer;
-    const auto    mesh = threed::make_flow_mesh(run.mesh, MPI_COMM_SELF);
-    log << "Mesh: " << mesh.serial.n_cells() << " cells, "
-        << mesh.serial.points.size() << " nodes (" << std::fixed
-        << std::setprecision(2) << timer.wall_time() << " s)\n"
-        << std::defaultfloat;
-    const auto start = initial::compute_oned_start(mesh.serial,
-                                                   run.initial_centerline(),
-                                                   run.oned_start_options(),
-                                                   log);
-    log << "Capacitor pressures from the 1D outlets (dyn/cm^2):";
-    for (const auto &[name, p] : start.capacitor_pressures)
-      log << ' ' << name << ' ' << p;
-    log << "\nWritten: " << run.output_directory << "/initial/map.vtu\n";
-    return 0;
+    return base::in_context_of(arguments[0],
+                               [&]() { return run_map(arguments, log); });
   }
+
+
+
+  namespace
+  {
+    int
+    run_pipeline(const std::vector<std::string> &arguments, std::ostream &log)
+    {
+      AssertThrow(!arguments.empty(),
+                  dealii::ExcMessage("usage: kessel pipeline FILE.prm "
+                                     "[--initial-condition "
+                                     "zero|steady|1d|compare]"));
+      const std::string filename = arguments[0];
+      std::string       choice;
+      for (std::size_t i = 1; i < arguments.size(); ++i)
+        if (arguments[i] == "--initial-condition" && i + 1 < arguments.size())
+          choice = arguments[++i];
+        else
+          AssertThrow(false,
+                      dealii::ExcMessage("kessel pipeline: unknown argument '" +
+                                         arguments[i] + "'."));
+      dealii::ParameterHandler prm;
+      read_parameter_file(filename, prm);
+      prm.enter_subsection("Pipeline");
+      if (choice.empty())
+        choice = prm.get("Initial condition");
+      const bool plots = prm.get_bool("Plots");
+      prm.leave_subsection();
+      const std::vector<std::string> all = {
+        "zero", "steady", "1d", "zero+newton", "steady+newton", "1d+newton"};
+      AssertThrow(choice == "compare" ||
+                    std::find(all.begin(), all.end(), choice) != all.end(),
+                  dealii::ExcMessage(
+                    "kessel pipeline: the initial condition '" + choice +
+                    "' is not zero, steady, 1d (each "
+                    "optionally +newton) or compare."));
+      AssertThrow(prm.get("Model") == "navier-stokes",
+                  dealii::ExcMessage("kessel pipeline: " + filename +
+                                     " must set Model = navier-stokes."));
+
+      ThreeDRun run;
+      run.parse_parameters(prm, base::directory_of(filename));
+      run.until_periodic                            = true;
+      const std::string              base_directory = run.output_directory;
+      const std::vector<std::string> conditions =
+        choice == "compare" ? all : std::vector<std::string>{choice};
+
+      const auto mpi = base::initialise_mpi();
+      const bool root =
+        dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
+      std::ofstream devnull;
+      std::ostream &print = root ? log : devnull;
+
+      struct Result
+      {
+        std::string           condition;
+        ThreeDRun::Statistics statistics;
+        double                wall = 0.;
+      };
+      std::vector<Result> results;
+      dealii::Timer       total;
+      for (const auto &condition : conditions)
+        {
+          ThreeDRun         this_run = run;
+          const std::size_t plus     = condition.find('+');
+          this_run.initial_condition = condition.substr(0, plus);
+          this_run.outlet_acceleration =
+            plus == std::string::npos ? "none" : "surrogate-newton";
+          print << "=== kessel pipeline: 3D run from the " << condition
+                << " initial condition (" << base_directory << "/" << condition
+                << "); stages: mesh, "
+                << (this_run.initial_condition == "1d" ?
+                      "centreline, 1D model, periodic 1D, map, " :
+                    this_run.initial_condition == "steady" ? "steady solve, " :
+                                                             "")
+                << "3D until periodic ===\n";
+          this_run.output_directory = base_directory + "/" + condition;
+          // This start's parameters as the run sees them.
+          prm.enter_subsection("Navier-Stokes");
+          prm.set("Run until periodic", true);
+          prm.set("Outlet state acceleration", this_run.outlet_acceleration);
+          prm.enter_subsection("Initial condition");
+          prm.set("Type", this_run.initial_condition);
+          prm.leave_subsection();
+          prm.leave_subsection();
+          prm.enter_subsection("Pipeline");
+          prm.set("Initial condition", condition);
+          prm.leave_subsection();
+          this_run.parameter_file  = filename;
+          this_run.used_parameters = base::parameter_text(prm);
+          Result        result;
+          dealii::Timer timer;
+          result.condition = condition;
+          AssertThrow(this_run.run(print, &result.statistics) == 0,
+                      dealii::ExcMessage("kessel pipeline: the " + condition +
+                                         " run failed."));
+          result.wall = timer.wall_time();
+          print << "=== " << condition << ": "
+                << (result.statistics.periodic ? "periodic" : "NOT periodic")
+                << " after " << result.statistics.cycles << " cycles, "
+                << std::fixed << std::setprecision(1) << result.wall
+                << " s (elapsed " << total.wall_time() << " s) ===\n"
+                << std::defaultfloat;
+          results.push_back(std::move(result));
+        }
+
+      if (!root)
+        return 0;
+      const std::string report = base_directory + "/report";
+      std::filesystem::create_directories(report);
+      const double tolerance = run.periodicity_tolerance;
+      {
+        base::AtomicFile file(report + "/convergence.csv");
+        file.stream()
+          << "initial_condition,cycles_pressure,cycles_flow,wall_time_s\n";
+        for (const auto &r : results)
+          file.stream() << r.condition << ','
+                        << cycles_to(r.statistics.asymptotic_error, tolerance)
+                        << ',' << cycles_to(r.statistics.flow_error, tolerance)
+                        << ',' << std::fixed << std::setprecision(2) << r.wall
+                        << std::defaultfloat << '\n';
+        file.commit();
+      }
+      {
+        base::AtomicFile file(report + "/cycles.csv");
+        file.stream() << "initial_condition,cycle,outlet,mean_pressure,"
+                         "asymptotic_error\n"
+                      << std::setprecision(10);
+        for (const auto &r : results)
+          for (std::size_t k = 0; k < r.statistics.outlets.size(); ++k)
+            for (std::size_t n = 0; n < r.statistics.mean_pressure[k].size();
+                 ++n)
+              file.stream()
+                << r.condition << ',' << n << ',' << r.statistics.outlets[k]
+                << ',' << r.statistics.mean_pressure[k][n] << ','
+                << r.statistics.outlet_error[k][n] << '\n';
+        file.commit();
+      }
+      {
+        base::AtomicFile file(report + "/stages.csv");
+        file.stream() << "initial_condition,stage,wall_time_s\n"
+                      << std::fixed << std::setprecision(2);
+        for (const auto &r : results)
+          file.stream() << r.condition << ",mesh," << r.statistics.mesh_seconds
+                        << '\n'
+                        << r.condition << ",initial condition,"
+                        << r.statistics.initial_seconds << '\n'
+                        << r.condition << ",3D until periodic,"
+                        << r.statistics.solve_seconds << '\n';
+        file.commit();
+      }
+      std::ostringstream summary;
+      summary << "# Kessel pipeline: " << filename << "\n\n"
+              << "Cycles to the periodic state (asymptotic error and flow "
+                 "cyclic error <= "
+              << tolerance * 100. << " %):\n\n"
+              << "| initial condition | cycles (pressure) | cycles (flow) | "
+                 "mesh (s) | initial condition (s) | 3D (s) | total (s) |\n"
+              << "|---|---|---|---|---|---|---|\n"
+              << std::fixed << std::setprecision(1);
+      for (const auto &r : results)
+        summary << "| " << r.condition << " | "
+                << count_or_dash(
+                     cycles_to(r.statistics.asymptotic_error, tolerance))
+                << " | "
+                << count_or_dash(cycles_to(r.statistics.flow_error, tolerance))
+                << " | " << r.statistics.mesh_seconds << " | "
+                << r.statistics.initial_seconds << " | "
+                << r.statistics.solve_seconds << " | " << r.wall << " |\n";
+      summary << "\nFields (ParaView): ";
+      for (const auto &r : results)
+        summary << "`" << r.condition << "/solution.pvd` ";
+      summary << "\n";
+      {
+        base::AtomicFile file(report + "/summary.md");
+        file.stream() << summary.str();
+        file.commit();
+      }
+      print << summary.str();
+
+      if (plots)
+        {
+          const std::string script =
+            std::string(KESSEL_SOURCE_DIR) + "/contrib/plot_pipeline.py";
+          const std::string command =
+            "/usr/bin/python3 '" + script + "' '" + report + "'";
+          if (std::system(command.c_str()) == 0)
+            print << "Plots: " << report << "/asymptotic_error.png, " << report
+                  << "/outlet_pressures.png\n";
+          else
+            print
+              << "Warning: plotting failed (" << command
+              << "; needs python3-matplotlib); the CSV files are complete\n";
+        }
+      print << "Report in " << report << " (" << std::fixed
+            << std::setprecision(1) << total.wall_time() << " s in total)\n";
+      return 0;
+    }
+
+
+
+    int
+    run_map(const std::vector<std::string> &arguments, std::ostream &log)
+    {
+      AssertThrow(arguments.size() == 1,
+                  dealii::ExcMessage("usage: kessel map FILE.prm"));
+      dealii::ParameterHandler prm;
+      read_parameter_file(arguments[0], prm);
+      ThreeDRun run;
+      run.parse_parameters(prm, base::directory_of(arguments[0]));
+      const auto mpi = base::initialise_mpi();
+      AssertThrow(dealii::Utilities::MPI::n_mpi_processes(MPI_COMM_SELF) == 1,
+                  dealii::ExcMessage("kessel map runs on one rank."));
+      dealii::Timer timer;
+      const auto    mesh = threed::make_flow_mesh(run.mesh, MPI_COMM_SELF);
+      log << "Mesh: " << mesh.serial.n_cells() << " cells, "
+          << mesh.serial.points.size() << " nodes (" << std::fixed
+          << std::setprecision(2) << timer.wall_time() << " s)\n"
+          << std::defaultfloat;
+      const auto start = initial::compute_oned_start(mesh.serial,
+                                                     run.initial_centerline(),
+                                                     run.oned_start_options(),
+                                                     log);
+      log << "Capacitor pressures from the 1D outlets (dyn/cm^2):";
+      for (const auto &[name, p] : start.capacitor_pressures)
+        log << ' ' << name << ' ' << p;
+      log << "\nWritten: " << run.output_directory << "/initial/map.vtu\n";
+      return 0;
+    }
+  } // namespace
 } // namespace kessel::apps

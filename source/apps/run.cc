@@ -5,6 +5,8 @@
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/error_context.h>
+#include <kessel/base/run_info.h>
 #include <kessel/network/builtin_models.h>
 #include <kessel/network/mesher.h>
 #include <kessel/network/vessel_network.h>
@@ -40,25 +42,40 @@ namespace kessel::apps
 
 
 
-  int
-  run_parameter_file(const std::string &filename, std::ostream &log)
+  void
+  read_parameter_file(const std::string        &filename,
+                      dealii::ParameterHandler &prm)
   {
     AssertThrow(std::filesystem::exists(filename),
                 dealii::ExcMessage("The parameter file '" + filename +
                                    "' does not exist."));
-    dealii::ParameterHandler prm;
     declare_parameters(prm);
     prm.parse_input(filename);
+  }
 
-    const std::string directory = base::directory_of(filename);
-    if (prm.get("Model") == "navier-stokes")
-      {
-        ThreeDRun run;
-        run.parse_parameters(prm, directory);
-        return run.run(log);
-      }
-    LumpedRun run;
-    run.parse_parameters(prm, directory);
-    return run.run(log);
+
+
+  int
+  run_parameter_file(const std::string &filename, std::ostream &log)
+  {
+    return base::in_context_of(filename, [&]() {
+      dealii::ParameterHandler prm;
+      read_parameter_file(filename, prm);
+
+      const std::string directory = base::directory_of(filename);
+      if (prm.get("Model") == "navier-stokes")
+        {
+          ThreeDRun run;
+          run.parse_parameters(prm, directory);
+          run.parameter_file  = filename;
+          run.used_parameters = base::parameter_text(prm);
+          return run.run(log);
+        }
+      LumpedRun run;
+      run.parse_parameters(prm, directory);
+      run.parameter_file  = filename;
+      run.used_parameters = base::parameter_text(prm);
+      return run.run(log);
+    });
   }
 } // namespace kessel::apps

@@ -4,6 +4,7 @@
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/mpi_session.h>
+#include <kessel/base/run_info.h>
 #include <kessel/initial/outlet_shooting.h>
 #include <kessel/network/vessel_network.h>
 #include <kessel/periodicity/monitor.h>
@@ -98,47 +99,7 @@ namespace kessel::apps
                       dealii::Patterns::Integer(0, 200),
                       "Harmonics kept in the Fourier series.");
     prm.leave_subsection();
-    prm.enter_subsection("Initial condition");
-    prm.declare_entry("Type",
-                      "zero",
-                      dealii::Patterns::Selection("zero|steady|1d"),
-                      "zero: u = 0, p = 0, RCR capacitors at their distal "
-                      "pressure; steady: a steady solve at the mean inflow "
-                      "with each RCR as Rp + Rd, capacitors charged to "
-                      "Pd + Rd Q; 1d: the periodic solution of the 1D model "
-                      "of the centreline (Reduced models) mapped onto the "
-                      "mesh, capacitors from the 1D outlets.");
-    prm.declare_entry("Centerline file",
-                      "",
-                      dealii::Patterns::Anything(),
-                      "VMTK/SimVascular centreline .vtp for the 1d initial "
-                      "condition; empty: the exact centreline of the "
-                      "built-in model.");
-    prm.declare_entry("1D periodicity tolerance",
-                      "0.001",
-                      dealii::Patterns::Double(0., 1.),
-                      "The 1D model runs until every RCR outlet is within "
-                      "this fraction of its periodic state.");
-    prm.declare_entry("1D maximum cycles",
-                      "60",
-                      dealii::Patterns::Integer(1),
-                      "Cycle limit of that 1D run.");
-    prm.declare_entry("Steady pseudo time step",
-                      "0",
-                      dealii::Patterns::Double(0.),
-                      "Pseudo time step of the steady solve (s); 0: the "
-                      "cardiac period (1 s for a steady inflow).");
-    prm.declare_entry("Steady maximum steps",
-                      "40",
-                      dealii::Patterns::Integer(1),
-                      "Limit on the pseudo time steps of the steady solve.");
-    prm.declare_entry("Steady tolerance",
-                      "1e-6",
-                      dealii::Patterns::Double(0.),
-                      "The steady solve stops when no cap flow or pressure "
-                      "changes by more than this fraction of its scale in a "
-                      "step.");
-    prm.leave_subsection();
+    declare_initial_parameters(prm);
     prm.enter_subsection("Output");
     prm.declare_entry("Fields every",
                       "0",
@@ -181,17 +142,7 @@ namespace kessel::apps
     fourier = prm.get("Interpolation") == "fourier" || profile == "womersley";
     fourier_modes = prm.get_integer("Fourier modes");
     prm.leave_subsection();
-    prm.enter_subsection("Initial condition");
-    initial_condition = prm.get("Type");
-    centerline_file   = prm.get("Centerline file");
-    if (!centerline_file.empty())
-      centerline_file = base::resolve_path(centerline_file, directory);
-    oned_tolerance       = prm.get_double("1D periodicity tolerance");
-    oned_maximum_cycles  = prm.get_integer("1D maximum cycles");
-    steady_time_step     = prm.get_double("Steady pseudo time step");
-    steady_maximum_steps = prm.get_integer("Steady maximum steps");
-    steady_tolerance     = prm.get_double("Steady tolerance");
-    prm.leave_subsection();
+    parse_initial_parameters(prm, directory);
     prm.enter_subsection("Output");
     output_every = prm.get_integer("Fields every");
     prm.leave_subsection();
@@ -347,6 +298,8 @@ namespace kessel::apps
     std::ofstream  devnull;
     std::ostream  &print = root ? log : devnull;
 
+    if (root)
+      base::print_run_header(dealii::Utilities::MPI::n_mpi_processes(comm));
     const auto simulation = make_simulation(comm, print);
     auto      &solver     = *simulation->solver;
 
@@ -413,6 +366,12 @@ namespace kessel::apps
       {
         std::filesystem::create_directories(output_directory);
         write_outlet_bcs(output_directory + "/outlet_bcs.json", pc0);
+        if (!used_parameters.empty())
+          base::write_used_parameters(output_directory,
+                                      used_parameters,
+                                      parameter_file,
+                                      dealii::Utilities::MPI::n_mpi_processes(
+                                        comm));
       }
     MPI_Barrier(comm);
     std::ofstream history;
@@ -428,9 +387,12 @@ namespace kessel::apps
         history << '\n' << std::setprecision(12);
       }
     std::vector<std::vector<double>> rows; // the history, for the last cycle
-    const auto                       record = [&]() {
+    // jump: cap pressure shifts after an outlet-state step (see below).
+    const auto record = [&](const std::vector<double> &jump = {}) {
       const auto q = solver.cap_flows();
-      const auto p = solver.cap_pressures();
+      auto       p = solver.cap_pressures();
+      for (unsigned int k = 0; k < jump.size(); ++k)
+        p[k] += jump[k];
       if (monitor)
         {
           std::vector<double> flows, pressures;
@@ -452,8 +414,11 @@ namespace kessel::apps
           row.push_back(p[k]);
         }
       history << std::endl;
-      if (monitor)
-        rows.push_back(row);
+      if (!monitor)
+        return;
+      if (!jump.empty())
+        rows.pop_back(); // one row per time: the state after the jump
+      rows.push_back(row);
     };
     record();
 
@@ -500,7 +465,7 @@ namespace kessel::apps
                   << "):\n"
                   << std::defaultfloat;
             periodicity::print_periodicity_report(a, print);
-            if (shooting && !periodic)
+            if (shooting && !periodic && n + 1 < total_steps)
               {
                 // One surrogate-Newton step on the capacitor pressures.
                 std::vector<double> end;
@@ -508,13 +473,20 @@ namespace kessel::apps
                   end.push_back(rcr->capacitor_pressure());
                 cycle_start = shooting->step(cycle_start, end);
                 print << "Outlet state acceleration: capacitor pressures";
+                std::vector<double> jump(solver.cap_names().size(), 0.);
                 for (unsigned int k = 0; k < shot.size(); ++k)
                   {
                     shot[k]->set_capacitor_pressure(cycle_start[k]);
+                    jump[monitored[k]] = cycle_start[k] - end[k];
                     print << ' ' << std::setprecision(6) << end[k] << " -> "
                           << cycle_start[k];
                   }
                 print << " dyn/cm^2\n" << std::defaultfloat;
+                // The next cycle starts from the state after the jump; its
+                // cap pressures estimated as shifted by the capacitors'
+                // jump (the flows follow within the first step). Recorded
+                // as a second sample at this time.
+                record(jump);
               }
           }
         if ((output_every > 0 && r.step % output_every == 0) ||

@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 
 #include <kessel/apps/threed_run.h>
+#include <kessel/base/atomic_file.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/initial/oned_start.h>
 #include <kessel/initial/steady_start.h>
@@ -50,6 +51,84 @@ namespace kessel::apps
 
 
 
+  void
+  ThreeDRun::declare_initial_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Initial condition");
+    prm.declare_entry("Type",
+                      "zero",
+                      dealii::Patterns::Selection("zero|steady|1d"),
+                      "zero: u = 0, p = 0, RCR capacitors at their distal "
+                      "pressure; steady: a steady solve at the mean inflow "
+                      "with each RCR as Rp + Rd, capacitors charged to "
+                      "Pd + Rd Q; 1d: the periodic solution of the 1D model "
+                      "of the centreline (Reduced models) mapped onto the "
+                      "mesh, capacitors from the 1D outlets.");
+    prm.declare_entry("Centerline file",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "VMTK/SimVascular centreline .vtp for the 1d initial "
+                      "condition; empty: the exact centreline of the "
+                      "built-in model.");
+    prm.declare_entry("1D periodicity tolerance",
+                      "0.001",
+                      dealii::Patterns::Double(0., 1.),
+                      "The 1D model runs until every RCR outlet is within "
+                      "this fraction of its periodic state.");
+    prm.declare_entry("1D wall stiffness factor",
+                      "10",
+                      dealii::Patterns::Double(1.),
+                      "Multiplies the Olufsen wall stiffness (k1, k3) of "
+                      "the 1D model for the 1d initial condition. The 3D "
+                      "walls are rigid; a compliant 1D model stores volume "
+                      "in systole that the 3D model does not, its outlet "
+                      "flows lag, and its capacitors end the cycle charged "
+                      "differently (on the demo: 1.6 % asymptotic error "
+                      "after cycle 1 with 1, 0.7 % with 10).");
+    prm.declare_entry("1D maximum cycles",
+                      "60",
+                      dealii::Patterns::Integer(1),
+                      "Cycle limit of that 1D run.");
+    prm.declare_entry("Steady pseudo time step",
+                      "0",
+                      dealii::Patterns::Double(0.),
+                      "Pseudo time step of the steady solve (s); 0: the "
+                      "cardiac period (1 s for a steady inflow).");
+    prm.declare_entry("Steady maximum steps",
+                      "40",
+                      dealii::Patterns::Integer(1),
+                      "Limit on the pseudo time steps of the steady solve.");
+    prm.declare_entry("Steady tolerance",
+                      "1e-6",
+                      dealii::Patterns::Double(0.),
+                      "The steady solve stops when no cap flow or pressure "
+                      "changes by more than this fraction of its scale in a "
+                      "step.");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  ThreeDRun::parse_initial_parameters(dealii::ParameterHandler &prm,
+                                      const std::string        &directory)
+  {
+    prm.enter_subsection("Initial condition");
+    initial_condition = prm.get("Type");
+    centerline_file   = prm.get("Centerline file");
+    if (!centerline_file.empty())
+      centerline_file = base::resolve_path(centerline_file, directory);
+    oned_tolerance       = prm.get_double("1D periodicity tolerance");
+    oned_maximum_cycles  = prm.get_integer("1D maximum cycles");
+    oned_stiffness       = prm.get_double("1D wall stiffness factor");
+    steady_time_step     = prm.get_double("Steady pseudo time step");
+    steady_maximum_steps = prm.get_integer("Steady maximum steps");
+    steady_tolerance     = prm.get_double("Steady tolerance");
+    prm.leave_subsection();
+  }
+
+
+
   initial::OneDStartOptions
   ThreeDRun::oned_start_options() const
   {
@@ -64,9 +143,11 @@ namespace kessel::apps
       network::parse_outlet_conditions(outlet_conditions);
     options.network.density   = flow.density;
     options.network.viscosity = flow.viscosity;
-    options.tolerance         = oned_tolerance;
-    options.maximum_cycles    = oned_maximum_cycles;
-    options.output_directory  = output_directory + "/initial";
+    options.network.k1 *= oned_stiffness;
+    options.network.k3 *= oned_stiffness;
+    options.tolerance        = oned_tolerance;
+    options.maximum_cycles   = oned_maximum_cycles;
+    options.output_directory = output_directory + "/initial";
     return options;
   }
 

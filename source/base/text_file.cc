@@ -34,6 +34,12 @@ namespace kessel::base
                     dealii::ExcMessage(source +
                                        " is not valid JSON: " + e.what()));
       }
+    catch (const nlohmann::json::exception &e) // e.g. a number overflow
+      {
+        AssertThrow(false,
+                    dealii::ExcMessage(source +
+                                       " cannot be read as JSON: " + e.what()));
+      }
     return {};
   }
 } // namespace kessel::base

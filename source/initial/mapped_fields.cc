@@ -286,38 +286,42 @@ namespace kessel::initial
         }
       return flux;
     };
-    // Each point's nodes scale by the ratio of the 1D flow to the point's
-    // plane flux; where that is out of [0.5, 2] (an incomplete plane at an
-    // end or a junction), by the mean ratio of the points within one radius
-    // along the branch.
-    std::vector<double> ratio(n_points, 0.);
-    for (unsigned int g = 0; g < n_points; ++g)
-      if (map.active[g])
-        {
-          const double f = plane_flux(g);
-          if (std::abs(f) > 0. && state.flow[g] / f >= 0.5 &&
-              state.flow[g] / f <= 2.)
-            ratio[g] = state.flow[g] / f;
-        }
+    // Each point's nodes scale by the ratio of the 1D flow to the plane
+    // flux. The planes are cut at stations about half a cell apart along
+    // each branch (centrelines are often sampled more finely than the
+    // mesh); a ratio out of [0.5, 2] (an incomplete plane at an end or a
+    // junction) is dropped. Between valid stations the ratio is
+    // interpolated linearly in arc length, beyond the last one held.
     std::vector<double> scale(n_points, 1.);
-    for (unsigned int g = 0; g < n_points; ++g)
+    for (unsigned int b = 0; b < centerline.branches.size(); ++b)
       {
-        if (ratio[g] > 0.)
+        const auto                            &branch = centerline.branches[b];
+        const unsigned int                     o      = map.point_offset[b];
+        const unsigned int                     m      = branch.points.size();
+        std::vector<std::pair<double, double>> valid; // (arc, ratio)
+        double last = -std::numeric_limits<double>::infinity();
+        for (unsigned int i = 0; i < m; ++i)
           {
-            scale[g] = ratio[g];
-            continue;
+            const unsigned int g = o + i;
+            if (!map.active[g] ||
+                (i + 1 < m && branch.arc_length[i] - last < 0.5 * diameter[g]))
+              continue;
+            last           = branch.arc_length[i];
+            const double f = plane_flux(g);
+            if (std::abs(f) > 0. && state.flow[g] / f >= 0.5 &&
+                state.flow[g] / f <= 2.)
+              valid.emplace_back(last, state.flow[g] / f);
           }
-        double       sum   = 0.;
-        unsigned int count = 0;
-        for_window(centerline, map, g, [&](const unsigned int k) {
-          if (ratio[k] > 0.)
-            {
-              sum += ratio[k];
-              ++count;
-            }
-        });
-        if (count > 0)
-          scale[g] = sum / count;
+        if (valid.empty())
+          continue;
+        std::vector<double> arcs, ratios;
+        for (const auto &[a, r] : valid)
+          {
+            arcs.push_back(a);
+            ratios.push_back(r);
+          }
+        for (unsigned int i = 0; i < m; ++i)
+          scale[o + i] = interpolate(arcs, ratios, branch.arc_length[i]);
       }
     for (unsigned int j = 0; j < n; ++j)
       for (unsigned int c = 0; c < 3; ++c)

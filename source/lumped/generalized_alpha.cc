@@ -118,6 +118,7 @@ namespace kessel::lumped
     unsigned int iteration          = 0;
     double       previous_increment = 0.;
     double       previous_norm      = 0.;
+    unsigned int stalls             = 0;
     while (true)
       {
         system.assemble(time_af, y_af, ydot_am, residual, nullptr, c_y, c_ydot);
@@ -128,6 +129,15 @@ namespace kessel::lumped
                       std::to_string(time_af) +
                       " s: check the parameters for zeros or overflow."));
         if (residual_norm < absolute_tolerance)
+          break;
+        // Stagnation at the residual's round-off floor just above the
+        // tolerance (stiff walls scale the residual's terms up): three
+        // iterations within 10x the tolerance that no longer halve it.
+        stalls = iteration > 0 && residual_norm < 10. * absolute_tolerance &&
+                     residual_norm > 0.5 * previous_norm ?
+                   stalls + 1 :
+                   0;
+        if (stalls >= 3)
           break;
         if (iteration >= max_iterations)
           {

@@ -20,6 +20,8 @@ namespace kessel::lumped
                                 const double flow_end,
                                 const double h) const
   {
+    if (h <= 0.) // a jump of the flow record: the capacitor is continuous
+      return capacitor_pressure;
     const double tau   = time_constant();
     const double Rd    = distal_resistance;
     const double slope = (flow_end - flow_start) / h;

@@ -56,10 +56,14 @@ namespace kessel::oned
     bool have_options = false;
 
     auto fail = [&](const std::string &message) {
+      // After the last card (t cleared), checks across cards: no line.
       AssertThrow(false,
                   dealii::ExcMessage(
-                    source + ", line " + std::to_string(line_number) + " (" +
-                    (t.empty() ? std::string("") : t[0]) + "): " + message));
+                    source +
+                    (t.empty() ? std::string(": ") :
+                                 ", line " + std::to_string(line_number) +
+                                   " (" + t[0] + "): ") +
+                    message));
     };
     auto number = [&](const std::size_t i) {
       double      x    = 0.;
@@ -272,6 +276,31 @@ namespace kessel::oned
       fail("SOLVEROPTIONS is missing");
     if (model.segments.empty())
       fail("the model has no SEGMENT");
+    // References between cards, checked here so that the message names
+    // the file.
+    const auto has_table = [&](const std::string &name) {
+      return model.tables.count(name) > 0;
+    };
+    if (!has_table(model.options.inlet_table))
+      fail("the inlet data table '" + model.options.inlet_table +
+           "' of SOLVEROPTIONS is not defined by a DATATABLE");
+    for (const auto &s : model.segments)
+      {
+        if (!model.materials.count(s.material))
+          fail("segment '" + s.name + "': the material '" + s.material +
+               "' is not defined by a MATERIAL card");
+        if (!model.nodes.empty())
+          for (const unsigned int node : {s.inlet_node, s.outlet_node})
+            if (!model.nodes.count(node))
+              fail("segment '" + s.name + "': node " + std::to_string(node) +
+                   " is not defined by a NODE card");
+        if (s.outlet_condition != "NOBOUND" && s.outlet_condition != "NONE" &&
+            !s.outlet_table.empty() && s.outlet_table != "NONE" &&
+            !has_table(s.outlet_table))
+          fail("segment '" + s.name + "': the data table '" + s.outlet_table +
+               "' of its " + s.outlet_condition +
+               " outlet is not defined by a DATATABLE");
+      }
     for (const auto &s : model.segments)
       if (s.loss == "STENOSIS" && s.upstream_segment >= model.segments.size())
         fail("segment '" + s.name + "': upstreamSeg " +

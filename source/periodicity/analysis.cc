@@ -144,8 +144,10 @@ namespace kessel::periodicity
                 0 :
                 static_cast<unsigned int>(std::ceil(
                   tau / period * std::log(m.asymptotic_error / tolerance)));
+            // The flow criterion needs a previous cycle: a single cycle is
+            // never declared periodic, however close its pressure is.
             m.converged = m.asymptotic_error <= tolerance &&
-                          !(m.flow_cyclic_error > tolerance);
+                          m.flow_cyclic_error <= tolerance;
             result.cycles.push_back(m);
 
             previous_flow          = Q;

@@ -50,10 +50,14 @@ namespace kessel::periodicity
     double max_spacing = 0.;
     for (std::size_t i = 1; i < times.size(); ++i)
       {
-        AssertThrow(times[i] > times[i - 1],
+        // Two samples at one time are a jump of the state (an outlet-state
+        // acceleration step between cycles): the value before and after.
+        AssertThrow(times[i] > times[i - 1] ||
+                      (times[i] == times[i - 1] &&
+                       (i < 2 || times[i - 1] > times[i - 2])),
                     dealii::ExcMessage(
-                      "The times of the history must increase strictly, but "
-                      "sample " +
+                      "The times of the history must increase (at most two "
+                      "samples at one time, a jump), but sample " +
                       std::to_string(i) + " does not."));
         max_spacing = std::max(max_spacing, times[i] - times[i - 1]);
       }
@@ -116,7 +120,10 @@ namespace kessel::periodicity
     const std::size_t k =
       std::lower_bound(times.begin() + last, times.end(), t_close) -
       times.begin();
+    // Periodic closure takes the value after a jump at the cycle's start.
     double v_close = c.values.front();
+    if (c.times.size() > 1 && c.times[1] == c.times[0])
+      v_close = c.values[1];
     if (k < times.size())
       {
         const double w = (t_close - times[k - 1]) / (times[k] - times[k - 1]);

@@ -146,6 +146,11 @@ namespace kessel::periodicity
           << percent(analysis.tolerance) << " of its periodic state (first in "
           << "cycle " << analysis.first_converged_cycle << "; largest error "
           << percent(worst) << " at " << worst_name << ")\n";
+    else if (worst <= analysis.tolerance && analysis.n_cycles == 1)
+      out << "Verdict: NOT SHOWN PERIODIC: every outlet's pressure is within "
+          << percent(analysis.tolerance) << " of its periodic state (largest "
+          << percent(worst) << " at " << worst_name
+          << "), but the flow criterion needs a second cycle\n";
     else
       out << "Verdict: NOT PERIODIC: the largest asymptotic error is "
           << percent(worst) << " at " << worst_name << "; about " << more

@@ -67,7 +67,7 @@ awk 'BEGIN { print "time,Q_other,p_other"; for (i = 0; i <= 40; ++i) printf "%g,
 awk 'BEGIN { print "time,Q_out,p_out"; for (i = 0; i <= 40; ++i) printf "%g,1,1000\n", (i == 7 ? 0.1 : i / 20) }' > "$dir/nonmonotone.csv"
 awk 'BEGIN { print "time,Q_out,p_out"; for (i = 0; i <= 10; ++i) printf "%g,1,1000\n", i / 20 }' > "$dir/short.csv"
 check_periodicity "missing column" "$dir/missing.csv" "$dir/bc.json" "no Q_<outlet> and p_<outlet> columns for out"
-check_periodicity "non-monotone time" "$dir/nonmonotone.csv" "$dir/bc.json" "must increase strictly"
+check_periodicity "non-monotone time" "$dir/nonmonotone.csv" "$dir/bc.json" "times of the history must increase"
 check_periodicity "less than a cycle" "$dir/short.csv" "$dir/bc.json" "no complete cardiac cycle"
 check_periodicity "zero capacitance" "$dir/good.csv" "$dir/bc_bad.json" "C > 0"
 if "$kessel" periodicity "$dir/good.csv" "$dir/bc.json" --output "$dir/p" > "$dir/stdout" 2>&1 &&

@@ -4,12 +4,14 @@
 # Initial condition = compare. Asserts (Pfaller et al. 2021; the issue's
 # bounds, not exact counts):
 # - the 1D-mapped start reaches an asymptotic error <= 1 % in at most 2
-#   cycles; the steady start needs at least as many (on this coarse model
-#   both need 2: see doc/initial.md); the zero start at least as many as
-#   the steady one, and within 40 % of -(tau/T) ln 0.01 = 9.2 cycles;
-# - with the surrogate-Newton outlet step (zero+newton, steady+newton,
-#   1d+newton), every start within 1 % in at most 3 cycles, and zero+newton
-#   at least twice as fast as zero (measured: 3 against 10);
+#   cycles and the steady start needs more (measured: 1 and 2, with the 1D
+#   model's walls 10 times stiffer than Olufsen's, the default for a rigid
+#   3D model: see doc/initial.md); the zero start at least as many as the
+#   steady one, and within 40 % of -(tau/T) ln 0.01 = 9.2 cycles;
+# - with the surrogate-Newton outlet step, zero+newton and 1d+newton
+#   within 1 % in at most 2 cycles and steady+newton in at most 3 (its
+#   first step starts from a cycle off the periodic cycle map), and
+#   zero+newton at least twice as fast as zero (measured: 2 against 10);
 # - an independent `kessel periodicity` of each run's outlets.csv with its
 #   outlet_bcs.json agrees on the first converged cycle;
 # - the report (convergence.csv, cycles.csv, stages.csv, summary.md) is
@@ -30,12 +32,12 @@ for f in cycles.csv stages.csv summary.md; do test -s "$report/$f"; done
 awk -F, 'NR > 1 { n[$1] = $2 }
   END {
     if (n["1d"] < 1 || n["1d"] > 2) { print "1d: " n["1d"] " cycles"; exit 1 }
-    if (n["steady"] < n["1d"]) { print "steady faster than 1d"; exit 1 }
+    if (n["steady"] <= n["1d"]) { print "steady not slower than 1d"; exit 1 }
     if (n["zero"] < n["steady"]) { print "zero faster than steady"; exit 1 }
     bound = 2.0 * log(100.)
     if (n["zero"] < 0.6 * bound || n["zero"] > 1.4 * bound) {
       print "zero: " n["zero"] " cycles, -(tau/T) ln 0.01 = " bound; exit 1 }
-    for (c in n) if (c ~ /newton/ && (n[c] < 1 || n[c] > 3)) {
+    for (c in n) if (c ~ /newton/ && (n[c] < 1 || n[c] > (c ~ /steady/ ? 3 : 2))) {
       print c ": " n[c] " cycles"; exit 1 }
     if (2 * n["zero+newton"] > n["zero"]) {
       print "zero+newton " n["zero+newton"] " vs zero " n["zero"]; exit 1 }

@@ -29,8 +29,10 @@ namespace kessel::apps
     int
     run(std::ostream &log) const;
 
-    std::string  input_file;
-    std::string  output_directory;
+    std::string input_file;
+    std::string output_directory;
+    /// As ThreeDRun: the parameter file and its complete parameter set.
+    std::string  parameter_file, used_parameters;
     unsigned int number_of_cycles = 0;
     bool         consistent_start = false;
     /// Run cycle by cycle until every RCR outlet is periodic (0: off).

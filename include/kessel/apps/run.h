@@ -12,6 +12,11 @@ namespace kessel::apps
   void
   declare_parameters(dealii::ParameterHandler &prm);
 
+  /// Declares every entry in @p prm and reads @p filename into it.
+  void
+  read_parameter_file(const std::string        &filename,
+                      dealii::ParameterHandler &prm);
+
   /// `kessel run FILE.prm`: reads the file and runs the chosen model.
   int
   run_parameter_file(const std::string &filename, std::ostream &log);

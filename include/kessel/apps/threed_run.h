@@ -30,6 +30,12 @@ namespace kessel::apps
     void
     parse_parameters(dealii::ParameterHandler &prm,
                      const std::string        &base_directory);
+    /// prm `Navier-Stokes/Initial condition` (in threed_start.cc).
+    static void
+    declare_initial_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_initial_parameters(dealii::ParameterHandler &prm,
+                             const std::string        &base_directory);
     /// The mesh and the solver with its inlet and outlets, set up.
     struct Simulation
     {
@@ -101,18 +107,21 @@ namespace kessel::apps
     threed::MeshSource     mesh;
     threed::FlowParameters flow;
     std::string            output_directory;
-    unsigned int           n_steps = 10;
-    std::string            inlet_name;
-    std::string            inflow_file;
-    double                 steady_inflow              = 1.;
-    bool                   inflow_positive_into_model = true;
-    std::string            profile                    = "parabolic";
-    bool                   fourier                    = false;
-    unsigned int           fourier_modes              = 10;
-    std::string            outlet_conditions;
-    bool                   until_periodic        = false;
-    double                 periodicity_tolerance = 0.01;
-    unsigned int           maximum_cycles        = 20;
+    /// The parameter file and its complete parameter set (written to
+    /// parameters.used.prm beside the results once the run has started).
+    std::string  parameter_file, used_parameters;
+    unsigned int n_steps = 10;
+    std::string  inlet_name;
+    std::string  inflow_file;
+    double       steady_inflow              = 1.;
+    bool         inflow_positive_into_model = true;
+    std::string  profile                    = "parabolic";
+    bool         fourier                    = false;
+    unsigned int fourier_modes              = 10;
+    std::string  outlet_conditions;
+    bool         until_periodic        = false;
+    double       periodicity_tolerance = 0.01;
+    unsigned int maximum_cycles        = 20;
     /// none or surrogate-newton (initial::OutletShooting after every
     /// cycle of a run until periodic).
     std::string  outlet_acceleration = "none";
@@ -120,8 +129,10 @@ namespace kessel::apps
     /// Initial condition: zero, steady or 1d.
     std::string  initial_condition = "zero";
     std::string  centerline_file;
-    double       oned_tolerance       = 1e-3;
-    unsigned int oned_maximum_cycles  = 60;
+    double       oned_tolerance      = 1e-3;
+    unsigned int oned_maximum_cycles = 60;
+    /// Factor on the 1D model's wall stiffness (the 3D walls are rigid).
+    double       oned_stiffness       = 10.;
     double       steady_time_step     = 0.;
     unsigned int steady_maximum_steps = 40;
     double       steady_tolerance     = 1e-6;

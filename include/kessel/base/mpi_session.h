@@ -3,6 +3,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <kessel/base/error_context.h>
+
 #include <exception>
 #include <memory>
 #include <stdexcept>
@@ -33,7 +35,7 @@ namespace kessel::base
         }
       catch (const std::exception &e)
         {
-          error = e.what();
+          error = error_message(e);
           if (error.empty())
             error = "unknown error";
         }

@@ -38,8 +38,8 @@ namespace kessel::periodicity
     /// Further cycles until asymptotic_error <= tolerance, extrapolating
     /// e^{-nT/tau} from this cycle (0 when already there).
     unsigned int cycles_to_tolerance = 0;
-    /// asymptotic_error <= tolerance and (flow_cyclic_error <= tolerance or
-    /// not available).
+    /// asymptotic_error <= tolerance and flow_cyclic_error <= tolerance
+    /// (so never in the first cycle, which has no flow cyclic error).
     bool converged = false;
   };
 
