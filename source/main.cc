@@ -34,7 +34,9 @@ Usage:
                  [--vtu]         run an svOneDSolver 1D input: svOneDSolver's
                                  .dat files and outlets.csv (and VTU/PVD for
                                  ParaView) in DIR
-  kessel run FILE.prm            run a Kessel parameter file
+  kessel run FILE.prm [--resume] run a Kessel parameter file; --resume: a 3D
+                                 run continues from the newest checkpoint in
+                                 its output directory (any number of ranks)
   kessel FILE.prm | FILE.json    the same as `kessel run FILE`
   kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] [--output DIR]
                  [--plot] [--start T0]
@@ -123,7 +125,7 @@ Usage:
         double                   tolerance  = 0.;
         unsigned int             max_cycles = 500;
         std::string              output_directory;
-        bool                     write_vtu = false;
+        bool                     write_vtu = false, resume = false;
         std::vector<std::string> files;
         for (std::size_t i = 1; i < args.size(); ++i)
           if (args[i] == "--until-periodic")
@@ -139,6 +141,8 @@ Usage:
             output_directory = args[++i];
           else if (args[i] == "--vtu")
             write_vtu = true;
+          else if (args[i] == "--resume")
+            resume = true;
           else
             files.push_back(args[i]);
         if (files.empty() || files.size() > 2)
@@ -146,6 +150,12 @@ Usage:
             std::cerr << "kessel run: expected IN.json [OUT.csv] or "
                          "FILE.prm\n\n"
                       << usage;
+            return 2;
+          }
+        if (resume && !ends_with(files[0], ".prm"))
+          {
+            std::cerr << "kessel run: --resume continues a 3D run of a "
+                         "parameter file (FILE.prm)\n";
             return 2;
           }
         if (ends_with(files[0], ".in"))
@@ -171,7 +181,9 @@ Usage:
                              "arguments (set them in the file)\n";
                 return 2;
               }
-            return kessel::apps::run_parameter_file(files[0], std::cout);
+            return kessel::apps::run_parameter_file(files[0],
+                                                    std::cout,
+                                                    resume);
           }
         return kessel::apps::run_svzerod(files[0],
                                          files.size() == 2 ? files[1] : "",

@@ -7,6 +7,16 @@ set(TEST_TARGET kessel-bin)
 # .cc tests see the macros KESSEL_SHARED_DATA and KESSEL_SOURCE_DIR.
 add_compile_definitions(KESSEL_SHARED_DATA="${KESSEL_SHARED_DATA}"
                         KESSEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# Each area calls this after picking up its tests: OpenMPI refuses to start
+# as root (CI containers) without the first two; the references cannot hold
+# the run header's git revision (tests/cli/reproducible checks the header).
+function(kessel_test_environment)
+  get_property(_tests DIRECTORY PROPERTY TESTS)
+  if(_tests)
+    set_tests_properties(${_tests} PROPERTIES ENVIRONMENT
+      "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;KESSEL_NO_RUN_HEADER=1")
+  endif()
+endfunction()
 foreach(_area base lumped periodicity oned network threed initial)
   add_subdirectory(${_area})
 endforeach()
@@ -31,4 +41,7 @@ set_tests_properties(cli/bad_inputs PROPERTIES
   ENVIRONMENT "KESSEL_SHARED_DATA=${KESSEL_SHARED_DATA}")
 add_test(NAME cli/reproducible
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproducible.sh
+          $<TARGET_FILE:kessel-bin>)
+add_test(NAME cli/checkpoint_restart
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_restart.sh
           $<TARGET_FILE:kessel-bin>)

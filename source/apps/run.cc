@@ -56,7 +56,9 @@ namespace kessel::apps
 
 
   int
-  run_parameter_file(const std::string &filename, std::ostream &log)
+  run_parameter_file(const std::string &filename,
+                     std::ostream      &log,
+                     const bool         resume)
   {
     return base::in_context_of(filename, [&]() {
       dealii::ParameterHandler prm;
@@ -69,8 +71,13 @@ namespace kessel::apps
           run.parse_parameters(prm, directory);
           run.parameter_file  = filename;
           run.used_parameters = base::parameter_text(prm);
+          run.resume          = run.resume || resume;
           return run.run(log);
         }
+      AssertThrow(!resume,
+                  dealii::ExcMessage("--resume: only 3D runs (Model = "
+                                     "navier-stokes) write checkpoints; a 0D "
+                                     "run repeats in seconds."));
       LumpedRun run;
       run.parse_parameters(prm, directory);
       run.parameter_file  = filename;

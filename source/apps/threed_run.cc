@@ -1,8 +1,10 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
 
+#include <kessel/apps/threed_checkpoint.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/interrupt.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
 #include <kessel/initial/outlet_shooting.h>
@@ -100,6 +102,7 @@ namespace kessel::apps
                       "Harmonics kept in the Fourier series.");
     prm.leave_subsection();
     declare_initial_parameters(prm);
+    declare_checkpoint_parameters(prm);
     prm.enter_subsection("Output");
     prm.declare_entry("Fields every",
                       "0",
@@ -143,6 +146,7 @@ namespace kessel::apps
     fourier_modes = prm.get_integer("Fourier modes");
     prm.leave_subsection();
     parse_initial_parameters(prm, directory);
+    parse_checkpoint_parameters(prm);
     prm.enter_subsection("Output");
     output_every = prm.get_integer("Fields every");
     prm.leave_subsection();
@@ -175,6 +179,15 @@ namespace kessel::apps
           base::TimeSeries(c.values[0]));
       const auto rcr = rcr_parameters(c);
       return std::make_shared<coupling::RCROutlet>(rcr, rcr.distal_pressure);
+    }
+
+    /// One row of outlets.csv (time, then Q and p per cap).
+    void
+    write_row(std::ostream &out, const std::vector<double> &row)
+    {
+      for (std::size_t j = 0; j < row.size(); ++j)
+        out << (j > 0 ? "," : "") << row[j];
+      out << std::endl;
     }
   } // namespace
 
@@ -355,17 +368,26 @@ namespace kessel::apps
           }
       }
 
-    dealii::Timer       stage;
-    const auto          pc0 = apply_initial_condition(*simulation, print);
+    dealii::Timer stage;
+    // A resumed run takes its state from the newest checkpoint; otherwise
+    // the initial condition.
+    std::optional<ThreeDCheckpoint> resumed;
+    if (resume)
+      resumed = load_checkpoint(*simulation, print);
+    const auto          pc0 = resumed ? std::map<std::string, double>() :
+                                        apply_initial_condition(*simulation, print);
     std::vector<double> cycle_start;
     for (const auto *rcr : shot)
       cycle_start.push_back(rcr->capacitor_pressure());
+    if (resumed && resumed->cycle_start.size() == cycle_start.size())
+      cycle_start = resumed->cycle_start;
     const double initial_seconds = stage.wall_time();
     stage.restart();
     if (root)
       {
         std::filesystem::create_directories(output_directory);
-        write_outlet_bcs(output_directory + "/outlet_bcs.json", pc0);
+        if (!resumed) // the original run's file holds the initial Pc
+          write_outlet_bcs(output_directory + "/outlet_bcs.json", pc0);
         if (!used_parameters.empty())
           base::write_used_parameters(output_directory,
                                       used_parameters,
@@ -386,7 +408,8 @@ namespace kessel::apps
           history << ",Q_" << name << ",p_" << name;
         history << '\n' << std::setprecision(12);
       }
-    std::vector<std::vector<double>> rows; // the history, for the last cycle
+    std::vector<std::vector<double>> rows;    // the history, for the last cycle
+    std::vector<std::vector<double>> written; // every row of outlets.csv
     // jump: cap pressure shifts after an outlet-state step (see below).
     const auto record = [&](const std::vector<double> &jump = {}) {
       const auto q = solver.cap_flows();
@@ -406,26 +429,68 @@ namespace kessel::apps
       if (!root)
         return;
       std::vector<double> row = {solver.time()};
-      history << solver.time();
       for (unsigned int k = 0; k < q.size(); ++k)
         {
-          history << ',' << q[k] << ',' << p[k];
           row.push_back(q[k]);
           row.push_back(p[k]);
         }
-      history << std::endl;
+      write_row(history, row);
+      written.push_back(row);
       if (!monitor)
         return;
       if (!jump.empty())
         rows.pop_back(); // one row per time: the state after the jump
       rows.push_back(row);
     };
-    record();
+    if (resumed)
+      {
+        // The history up to the checkpoint, as the interrupted run wrote it
+        // (rows it wrote after the checkpoint are written again below).
+        for (const auto &row : resumed->history)
+          {
+            if (monitor)
+              {
+                std::vector<double> flows, pressures;
+                for (const unsigned int k : monitored)
+                  {
+                    flows.push_back(row[1 + 2 * k]);
+                    pressures.push_back(row[2 + 2 * k]);
+                  }
+                monitor->add_sample(row[0], flows, pressures);
+                if (!rows.empty() && rows.back()[0] == row[0])
+                  rows.pop_back();
+                rows.push_back(row);
+              }
+            if (root)
+              write_row(history, row);
+          }
+        written = resumed->history;
+      }
+    else
+      record();
+    const auto checkpoint = [&]() {
+      ThreeDCheckpoint c;
+      c.solver      = solver.save_state();
+      c.history     = written;
+      c.cycle_start = cycle_start;
+      c.n_ranks     = dealii::Utilities::MPI::n_mpi_processes(comm);
+      for (const auto &[id, model] : simulation->outlets)
+        {
+          std::ostringstream state;
+          model->save(state);
+          c.outlets[simulation->mesh.serial.faces.at(id).name] = state.str();
+        }
+      if (root)
+        print << "Checkpoint: "
+              << write_checkpoint(output_directory, c, checkpoints_kept)
+              << '\n';
+    };
+    const base::InterruptGuard interrupt;
 
     print << "  step      time  Newton  GMRES  |R_M| (dyn)  |R_C| (cm^3/s)"
              "  mass balance  wall (s)\n";
-    bool periodic = false;
-    for (unsigned int n = 0; n < total_steps && !periodic; ++n)
+    bool periodic = false, interrupted = false;
+    for (unsigned int n = solver.step(); n < total_steps && !periodic; ++n)
       {
         const threed::StepReport r = solver.advance();
         AssertThrow(r.converged,
@@ -435,7 +500,10 @@ namespace kessel::apps
                       " s) failed: " + r.failure + "; relative residual " +
                       std::to_string(r.relative_residual) +
                       ". The outlet history up to the previous step is in " +
-                      output_directory + "/outlets.csv."));
+                      output_directory +
+                      "/outlets.csv, the last checkpoint (if any) beside "
+                      "it: `kessel run FILE.prm --resume` continues from "
+                      "there."));
         record();
         print << std::setw(6) << r.step << std::setw(10) << std::setprecision(5)
               << r.time << std::setw(8) << r.newton_iterations << std::setw(7)
@@ -492,6 +560,19 @@ namespace kessel::apps
         if ((output_every > 0 && r.step % output_every == 0) ||
             n + 1 == total_steps || periodic)
           solver.write_fields(output_directory);
+        interrupted = interrupt.requested(comm);
+        if ((checkpoint_every > 0 && r.step % checkpoint_every == 0) ||
+            (monitor && r.step % steps_per_cycle == 0 && !periodic) ||
+            interrupted)
+          checkpoint();
+        if (interrupted)
+          {
+            print << "Interrupted by a signal at step " << r.step
+                  << " (t = " << r.time
+                  << " s): checkpoint written; continue with `kessel run "
+                     "FILE.prm --resume`.\n";
+            return 3;
+          }
       }
     if (monitor && root)
       {

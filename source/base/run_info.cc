@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -29,6 +30,10 @@ namespace kessel::base
   void
   print_run_header(const unsigned int n_ranks)
   {
+    // The regression tests compare standard output and error with stored
+    // references, which cannot carry a git revision.
+    if (std::getenv("KESSEL_NO_RUN_HEADER") != nullptr)
+      return;
     std::cerr << run_header(n_ranks) << std::endl;
   }
 

@@ -18,10 +18,13 @@
 #include <kessel/threed/point_values.h>
 #include <kessel/threed/stabilization.h>
 
+#include "navier_stokes_data.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace kessel::threed
 {
@@ -135,74 +138,6 @@ namespace kessel::threed
 
 
 
-  namespace
-  {
-    /// Flux and area weights of one cap: Q = flux . u, mean p = weights . p
-    /// / area; the coupling vector is the flux vector without the entries
-    /// of constrained (no-slip, inflow) dofs.
-    struct Cap
-    {
-      unsigned int                           id = 0;
-      std::string                            name;
-      BlockVector                            weights;
-      Vector                                 coupling;
-      double                                 area = 0.;
-      dealii::Tensor<1, 3>                   normal;
-      std::shared_ptr<coupling::OutletModel> outlet;
-      double                                 flow_start = 0.;
-    };
-  } // namespace
-
-
-
-  struct NavierStokes::Data
-  {
-    Data(FlowMesh &mesh, const FlowParameters &p, std::ostream &log)
-      : mesh(mesh)
-      , parameters(p)
-      , comm(mesh.triangulation->get_communicator())
-      , out(log, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
-      , dof(*mesh.triangulation)
-      // Rank 0's times: a communicator-bound timer would synchronise in
-      // its destructor, and warns when a failed step unwinds it.
-      , timer(out, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
-    {}
-
-    FlowMesh                              &mesh;
-    FlowParameters                         parameters;
-    MPI_Comm                               comm;
-    dealii::ConditionalOStream             out;
-    std::unique_ptr<dealii::Mapping<3>>    mapping;
-    std::unique_ptr<dealii::FESystem<3>>   fe;
-    std::unique_ptr<dealii::Quadrature<3>> quadrature;
-    std::unique_ptr<dealii::Quadrature<2>> face_quadrature;
-    dealii::DoFHandler<3>                  dof;
-    std::vector<dealii::IndexSet>          owned, relevant;
-    dealii::AffineConstraints<double>      zero_constraints;
-    std::vector<std::vector<bool>>         velocity_modes;
-    BlockMatrix                            jacobian;
-    BlockVector solution, old_solution, old_rate, rhs, increment;
-    // Ghosted: u_{n+af} (velocity block), u_t at n+am, (u, p)_{n+1}.
-    BlockVector               evaluation, rate, current;
-    std::vector<Cap>          caps;
-    std::vector<std::string>  cap_names;
-    std::vector<unsigned int> wall_ids;
-    unsigned int              inlet_id = dealii::numbers::invalid_unsigned_int;
-    std::shared_ptr<InflowProfile>                                 inlet;
-    std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
-    BlockPreconditioner                         preconditioner;
-    dealii::TimerOutput                         timer;
-    double                                      time           = 0.;
-    unsigned int                                step           = 0;
-    double                                      largest_inflow = 0.;
-    std::vector<std::pair<double, std::string>> pvd_records;
-    /// Point evaluation (built on first use).
-    mutable std::unique_ptr<PointValues> point_values;
-    unsigned int                         output_count = 0;
-  };
-
-
-
   NavierStokes::NavierStokes(FlowMesh             &mesh,
                              const FlowParameters &parameters,
                              std::ostream         &log)
@@ -311,7 +246,7 @@ namespace kessel::threed
           AssertThrow(id == d->inlet_id || d->outlets.count(id),
                       dealii::ExcMessage("The cap '" + info.name +
                                          "' has no boundary condition."));
-          Cap cap;
+          internal::Cap cap;
           cap.id   = id;
           cap.name = info.name;
           if (id != d->inlet_id)
@@ -399,7 +334,8 @@ namespace kessel::threed
           if (cell->face(f)->at_boundary() &&
               cap_index.count(cell->face(f)->boundary_id()))
             {
-              Cap &cap = d->caps[cap_index[cell->face(f)->boundary_id()]];
+              internal::Cap &cap =
+                d->caps[cap_index[cell->face(f)->boundary_id()]];
               face_values.reinit(cell, f);
               local = 0.;
               for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
@@ -508,7 +444,7 @@ namespace kessel::threed
       }
     // Backflow stabilisation on the faces of outlet caps.
     std::set<dealii::types::boundary_id> outlet_ids;
-    for (const Cap &cap : d->caps)
+    for (const internal::Cap &cap : d->caps)
       if (cap.outlet && p.backflow > 0.)
         outlet_ids.insert(cap.id);
     dealii::FEFaceValues<3>                      face_values(*d->mapping,
@@ -766,10 +702,21 @@ namespace kessel::threed
             report.converged = true;
             break;
           }
-        if (it == p.max_newton_iterations)
+        const bool finite = std::isfinite(report.momentum_residual) &&
+                            std::isfinite(report.continuity_residual);
+        if (it == p.max_newton_iterations || !finite)
           {
+            const auto [x, r] = largest_residual();
+            std::ostringstream where;
+            where << "; the largest momentum residual, " << r << " dyn, is at ("
+                  << x << ") cm";
             report.failure =
-              "no convergence in " + std::to_string(it) + " Newton iterations";
+              (finite ? "no convergence in " + std::to_string(it) +
+                          " Newton iterations" :
+                        "the residual is not a finite number (NaN or Inf) "
+                        "in Newton iteration " +
+                          std::to_string(it)) +
+              where.str();
             break;
           }
         // Modified Newton: a fresh tangent when the last iteration reduced

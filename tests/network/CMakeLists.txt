@@ -1,1 +1,2 @@
 deal_ii_pickup_tests()
+kessel_test_environment()

@@ -18,8 +18,11 @@ namespace kessel::apps
                       dealii::ParameterHandler &prm);
 
   /// `kessel run FILE.prm`: reads the file and runs the chosen model.
+  /// With @p resume, a 3D run continues from its newest checkpoint.
   int
-  run_parameter_file(const std::string &filename, std::ostream &log);
+  run_parameter_file(const std::string &filename,
+                     std::ostream      &log,
+                     const bool         resume = false);
 } // namespace kessel::apps
 
 #endif

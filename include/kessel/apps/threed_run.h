@@ -3,6 +3,7 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include <kessel/apps/threed_checkpoint.h>
 #include <kessel/coupling/outlet_model.h>
 #include <kessel/initial/oned_start.h>
 #include <kessel/network/vessel_network.h>
@@ -30,6 +31,11 @@ namespace kessel::apps
     void
     parse_parameters(dealii::ParameterHandler &prm,
                      const std::string        &base_directory);
+    /// prm `Navier-Stokes/Checkpoint` (in threed_checkpoint.cc).
+    static void
+    declare_checkpoint_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_checkpoint_parameters(dealii::ParameterHandler &prm);
     /// prm `Navier-Stokes/Initial condition` (in threed_start.cc).
     static void
     declare_initial_parameters(dealii::ParameterHandler &prm);
@@ -73,6 +79,12 @@ namespace kessel::apps
      */
     std::map<std::string, double>
     apply_initial_condition(Simulation &simulation, std::ostream &log) const;
+
+    /// Restores the solver and outlet states of the newest readable
+    /// checkpoint in the output directory (read on rank 0, broadcast) and
+    /// returns it. Collective.
+    ThreeDCheckpoint
+    load_checkpoint(Simulation &simulation, std::ostream &log) const;
 
     /// The centreline of the 1D initial condition: the Centerline file, or
     /// the exact one of a built-in model.
@@ -126,6 +138,11 @@ namespace kessel::apps
     /// cycle of a run until periodic).
     std::string  outlet_acceleration = "none";
     unsigned int output_every        = 0;
+    /// Checkpoints every this many steps (0: none) and at the end of every
+    /// cycle of a run until periodic; the newest kept of them survive.
+    unsigned int checkpoint_every = 0, checkpoints_kept = 2;
+    /// Continue from the newest checkpoint instead of the initial condition.
+    bool resume = false;
     /// Initial condition: zero, steady or 1d.
     std::string  initial_condition = "zero";
     std::string  centerline_file;

@@ -17,7 +17,9 @@ namespace kessel::base
   run_header(const unsigned int n_ranks);
 
   /// Prints run_header() to standard error (standard output stays
-  /// comparable between versions and machines; the tests compare it).
+  /// comparable between versions and machines), unless the environment
+  /// sets KESSEL_NO_RUN_HEADER (the regression tests do: they compare
+  /// both streams with references that cannot carry a git revision).
   void
   print_run_header(const unsigned int n_ranks);
 

@@ -149,6 +149,44 @@ namespace kessel::threed
     evaluate(const std::vector<dealii::Point<3>> &points,
              std::vector<bool>                   *inside = nullptr) const;
 
+    /**
+     * Everything a restart needs, independent of the number of ranks: the
+     * solution and its time derivative per vertex of the serial mesh
+     * (u, p, u_t, p_t: 8 values per vertex, in cm/s, dyn/cm^2 and their
+     * rates), the clock, and the PVD records of the fields written so far.
+     * The outlet models' states are saved by their owners.
+     */
+    struct State
+    {
+      double                                      time           = 0.;
+      unsigned int                                step           = 0;
+      double                                      largest_inflow = 0.;
+      unsigned int                                output_count   = 0;
+      std::vector<std::pair<double, std::string>> pvd_records;
+      std::vector<double>                         values;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &time &step &largest_inflow &output_count &pvd_records &values;
+      }
+    };
+
+    /// The state, gathered on rank 0 (values empty elsewhere). Collective.
+    State
+    save_state() const;
+
+    /// Restores a state saved on any number of ranks (every rank passes
+    /// the same @p state). Collective.
+    void
+    load_state(const State &state);
+
+    /// Where the momentum residual of the last Newton iteration is largest
+    /// (a mesh vertex, cm) and its size, for failure messages. Collective.
+    std::pair<dealii::Point<3>, double>
+    largest_residual() const;
+
     /// Writes velocity and pressure as PVTU (and appends to solution.pvd).
     void
     write_fields(const std::string &directory);

@@ -1,0 +1,196 @@
+#include <deal.II/base/exceptions.h>
+
+#include <kessel/apps/threed_checkpoint.h>
+#include <kessel/apps/threed_run.h>
+#include <kessel/base/atomic_file.h>
+#include <kessel/base/mpi_session.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace kessel::apps
+{
+  namespace
+  {
+    /// Marks the format and, at the end, a complete file.
+    const std::string magic = "kessel-3d-checkpoint-1", end_mark = "end";
+
+    /// (step, path) of the checkpoints in @p directory, oldest first.
+    std::vector<std::pair<unsigned long, std::string>>
+    checkpoints(const std::string &directory)
+    {
+      std::vector<std::pair<unsigned long, std::string>> found;
+      if (!std::filesystem::is_directory(directory))
+        return found;
+      const std::regex name("checkpoint-([0-9]+)\\.bin");
+      std::smatch      match;
+      for (const auto &entry : std::filesystem::directory_iterator(directory))
+        {
+          const std::string file = entry.path().filename().string();
+          if (std::regex_match(file, match, name))
+            found.emplace_back(std::stoul(match[1]), entry.path().string());
+        }
+      std::sort(found.begin(), found.end());
+      return found;
+    }
+  } // namespace
+
+
+
+  std::string
+  write_checkpoint(const std::string      &directory,
+                   const ThreeDCheckpoint &checkpoint,
+                   const unsigned int      keep)
+  {
+    const std::string filename = directory + "/checkpoint-" +
+                                 std::to_string(checkpoint.solver.step) +
+                                 ".bin";
+    {
+      base::AtomicFile file(filename);
+      {
+        boost::archive::binary_oarchive archive(file.stream());
+        archive << magic << checkpoint << end_mark;
+      }
+      file.commit();
+    }
+    auto existing = checkpoints(directory);
+    while (existing.size() > std::max(1u, keep))
+      {
+        std::filesystem::remove(existing.front().second);
+        existing.erase(existing.begin());
+      }
+    return filename;
+  }
+
+
+
+  ThreeDCheckpoint
+  read_latest_checkpoint(const std::string &directory,
+                         std::string       &file,
+                         std::ostream      &log)
+  {
+    auto found = checkpoints(directory);
+    AssertThrow(!found.empty(),
+                dealii::ExcMessage("Resume: no checkpoint-<step>.bin in '" +
+                                   directory +
+                                   "' (a run writes them there with "
+                                   "Checkpoint/Steps between checkpoints or "
+                                   "at the end of every cardiac cycle)."));
+    for (auto it = found.rbegin(); it != found.rend(); ++it)
+      {
+        try
+          {
+            std::ifstream                   in(it->second, std::ios::binary);
+            boost::archive::binary_iarchive archive(in);
+            std::string                     head, tail;
+            ThreeDCheckpoint                checkpoint;
+            archive >> head;
+            AssertThrow(head == magic,
+                        dealii::ExcMessage("not a Kessel 3D checkpoint"));
+            archive >> checkpoint >> tail;
+            AssertThrow(tail == end_mark,
+                        dealii::ExcMessage("the file is incomplete"));
+            file = it->second;
+            return checkpoint;
+          }
+        catch (const std::exception &e)
+          {
+            log << "Resume: " << it->second
+                << " cannot be read, trying an older checkpoint\n";
+          }
+      }
+    AssertThrow(false,
+                dealii::ExcMessage("Resume: no checkpoint in '" + directory +
+                                   "' can be read."));
+    return {};
+  }
+} // namespace kessel::apps
+
+
+
+namespace kessel::apps
+{
+  void
+  ThreeDRun::declare_checkpoint_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    prm.declare_entry("Steps between checkpoints",
+                      "0",
+                      dealii::Patterns::Integer(0),
+                      "Write checkpoint-<step>.bin into the output directory "
+                      "every this many time steps (0: never); a run until "
+                      "periodic also writes one at the end of every cardiac "
+                      "cycle, and every run when it gets SIGTERM or SIGINT.");
+    prm.declare_entry("Checkpoints kept",
+                      "2",
+                      dealii::Patterns::Integer(1),
+                      "How many of the newest checkpoints stay on disk.");
+    prm.declare_entry("Resume",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Continue from the newest readable checkpoint in the "
+                      "output directory (the same as `kessel run FILE.prm "
+                      "--resume`); any number of MPI ranks.");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  ThreeDRun::parse_checkpoint_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Checkpoint");
+    checkpoint_every = prm.get_integer("Steps between checkpoints");
+    checkpoints_kept = prm.get_integer("Checkpoints kept");
+    resume           = resume || prm.get_bool("Resume");
+    prm.leave_subsection();
+  }
+
+
+
+  ThreeDCheckpoint
+  ThreeDRun::load_checkpoint(Simulation &simulation, std::ostream &log) const
+  {
+    const MPI_Comm comm = simulation.mesh.triangulation->get_communicator();
+    std::string    data, file;
+    base::on_root(comm, [&]() {
+      const ThreeDCheckpoint c =
+        read_latest_checkpoint(output_directory, file, log);
+      std::ostringstream              out;
+      boost::archive::binary_oarchive archive(out);
+      archive << c;
+      data = out.str();
+    });
+    data = dealii::Utilities::MPI::broadcast(comm, data, 0);
+    ThreeDCheckpoint checkpoint;
+    {
+      std::istringstream              in(data);
+      boost::archive::binary_iarchive archive(in);
+      archive >> checkpoint;
+    }
+    simulation.solver->load_state(checkpoint.solver);
+    const auto &faces = simulation.mesh.serial.faces;
+    for (const auto &[id, model] : simulation.outlets)
+      {
+        const auto s = checkpoint.outlets.find(faces.at(id).name);
+        AssertThrow(s != checkpoint.outlets.end(),
+                    dealii::ExcMessage("Resume: the checkpoint has no state "
+                                       "for the outlet '" +
+                                       faces.at(id).name + "'."));
+        std::istringstream in(s->second);
+        model->load(in);
+      }
+    log << "Resuming from " << file << ": step " << checkpoint.solver.step
+        << ", t = " << checkpoint.solver.time << " s (written on "
+        << checkpoint.n_ranks << " rank" << (checkpoint.n_ranks == 1 ? "" : "s")
+        << ", resumed on " << dealii::Utilities::MPI::n_mpi_processes(comm)
+        << ")\n";
+    return checkpoint;
+  }
+} // namespace kessel::apps

@@ -1,0 +1,92 @@
+// The private data of threed::NavierStokes (not installed).
+#ifndef KESSEL_THREED_NAVIER_STOKES_DATA_H
+#define KESSEL_THREED_NAVIER_STOKES_DATA_H
+
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/fe/mapping.h>
+#include <deal.II/lac/affine_constraints.h>
+
+#include <kessel/threed/linear_solver.h>
+#include <kessel/threed/navier_stokes.h>
+#include <kessel/threed/point_values.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kessel::threed
+{
+  namespace internal
+  {
+    /// Flux and area weights of one cap: Q = flux . u, mean p = weights . p
+    /// / area; the coupling vector is the flux vector without the entries
+    /// of constrained (no-slip, inflow) dofs.
+    struct Cap
+    {
+      unsigned int                           id = 0;
+      std::string                            name;
+      BlockVector                            weights;
+      Vector                                 coupling;
+      double                                 area = 0.;
+      dealii::Tensor<1, 3>                   normal;
+      std::shared_ptr<coupling::OutletModel> outlet;
+      double                                 flow_start = 0.;
+    };
+  } // namespace internal
+
+
+
+  /// The solver's state, shared by navier_stokes.cc and
+  /// navier_stokes_state.cc.
+  struct NavierStokes::Data
+  {
+    Data(FlowMesh &mesh, const FlowParameters &p, std::ostream &log)
+      : mesh(mesh)
+      , parameters(p)
+      , comm(mesh.triangulation->get_communicator())
+      , out(log, dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+      , dof(*mesh.triangulation)
+      // Rank 0's times: a communicator-bound timer would synchronise in
+      // its destructor, and warns when a failed step unwinds it.
+      , timer(out, dealii::TimerOutput::never, dealii::TimerOutput::wall_times)
+    {}
+
+    FlowMesh                              &mesh;
+    FlowParameters                         parameters;
+    MPI_Comm                               comm;
+    dealii::ConditionalOStream             out;
+    std::unique_ptr<dealii::Mapping<3>>    mapping;
+    std::unique_ptr<dealii::FESystem<3>>   fe;
+    std::unique_ptr<dealii::Quadrature<3>> quadrature;
+    std::unique_ptr<dealii::Quadrature<2>> face_quadrature;
+    dealii::DoFHandler<3>                  dof;
+    std::vector<dealii::IndexSet>          owned, relevant;
+    dealii::AffineConstraints<double>      zero_constraints;
+    std::vector<std::vector<bool>>         velocity_modes;
+    BlockMatrix                            jacobian;
+    BlockVector solution, old_solution, old_rate, rhs, increment;
+    // Ghosted: u_{n+af} (velocity block), u_t at n+am, (u, p)_{n+1}.
+    BlockVector                evaluation, rate, current;
+    std::vector<internal::Cap> caps;
+    std::vector<std::string>   cap_names;
+    std::vector<unsigned int>  wall_ids;
+    unsigned int               inlet_id = dealii::numbers::invalid_unsigned_int;
+    std::shared_ptr<InflowProfile>                                 inlet;
+    std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
+    BlockPreconditioner                         preconditioner;
+    dealii::TimerOutput                         timer;
+    double                                      time           = 0.;
+    unsigned int                                step           = 0;
+    double                                      largest_inflow = 0.;
+    std::vector<std::pair<double, std::string>> pvd_records;
+    /// Point evaluation (built on first use).
+    mutable std::unique_ptr<PointValues> point_values;
+    unsigned int                         output_count = 0;
+  };
+} // namespace kessel::threed
+
+#endif

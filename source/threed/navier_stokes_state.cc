@@ -1,0 +1,180 @@
+// Saving and restoring the state of threed::NavierStokes for checkpoints:
+// by vertex of the serial mesh, so that a run saved on p ranks resumes on
+// any number of ranks.
+#include <deal.II/base/mpi.h>
+#include <deal.II/numerics/rtree.h>
+
+#include "navier_stokes_data.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kessel::threed
+{
+  namespace
+  {
+    /// Calls f(dof, vertex, component) for every locally owned dof: the
+    /// serial mesh's vertex at the dof's support point (P1 and Q1 dofs sit
+    /// on the cell's vertices, in the order of the vertices).
+    template <typename F>
+    void
+    for_owned_dofs(const dealii::DoFHandler<3> &dof,
+                   const dealii::FESystem<3>   &fe,
+                   const network::VolumeMesh   &serial,
+                   const dealii::IndexSet      &owned,
+                   const F                     &f)
+    {
+      namespace bgi = boost::geometry::index;
+      std::vector<std::pair<dealii::Point<3>, unsigned int>> entries;
+      for (unsigned int i = 0; i < serial.points.size(); ++i)
+        entries.emplace_back(serial.points[i], i);
+      const bgi::rtree<std::pair<dealii::Point<3>, unsigned int>,
+                       bgi::linear<16>>
+        tree(entries.begin(), entries.end());
+      std::vector<dealii::types::global_dof_index> indices(fe.dofs_per_cell);
+      std::vector<std::pair<dealii::Point<3>, unsigned int>> hit;
+      for (const auto &cell : dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(indices);
+            for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+              if (owned.is_element(indices[i]))
+                {
+                  const auto [component, vertex] =
+                    fe.system_to_component_index(i);
+                  hit.clear();
+                  tree.query(bgi::nearest(cell->vertex(vertex), 1),
+                             std::back_inserter(hit));
+                  AssertThrow(hit.front().first.distance(
+                                cell->vertex(vertex)) <=
+                                1e-9 * (1. + hit.front().first.norm()),
+                              dealii::ExcMessage(
+                                "Checkpoint: a mesh vertex is not a vertex "
+                                "of the serial mesh."));
+                  f(indices[i], hit.front().second, component);
+                }
+          }
+    }
+  } // namespace
+
+
+
+  std::pair<dealii::Point<3>, double>
+  NavierStokes::largest_residual() const
+  {
+    // Per rank: the owned velocity dof with the largest |R|, then the
+    // largest over ranks (NaN counts as largest).
+    std::vector<double>    local = {-1., 0., 0., 0.};
+    const auto            &rhs   = d->rhs;
+    const dealii::IndexSet owned = d->dof.locally_owned_dofs();
+    for_owned_dofs(
+      d->dof,
+      *d->fe,
+      d->mesh.serial,
+      owned,
+      [&](const auto         dof,
+          const unsigned int vertex,
+          const unsigned int component) {
+        if (component == 3)
+          return;
+        const double r = std::abs(rhs(dof));
+        if (!(r <= local[0]))
+          {
+            const auto &x = d->mesh.serial.points[vertex];
+            local         = {std::isfinite(r) ? r : 1e300, x[0], x[1], x[2]};
+          }
+      });
+    const auto all = dealii::Utilities::MPI::all_gather(d->comm, local);
+    std::vector<double> best = all.front();
+    for (const auto &a : all)
+      if (a[0] > best[0])
+        best = a;
+    return {dealii::Point<3>(best[1], best[2], best[3]), best[0]};
+  }
+
+
+
+  NavierStokes::State
+  NavierStokes::save_state() const
+  {
+    // (vertex * 4 + component, u, u_t) triplets of the owned dofs.
+    std::vector<double>    local;
+    const auto            &solution = d->old_solution;
+    const auto            &rate     = d->old_rate;
+    const dealii::IndexSet owned    = d->dof.locally_owned_dofs();
+    for_owned_dofs(d->dof,
+                   *d->fe,
+                   d->mesh.serial,
+                   owned,
+                   [&](const auto         dof,
+                       const unsigned int vertex,
+                       const unsigned int component) {
+                     local.push_back(4. * vertex + component);
+                     local.push_back(solution(dof));
+                     local.push_back(rate(dof));
+                   });
+    const auto gathered = dealii::Utilities::MPI::gather(d->comm, local, 0);
+
+    State state;
+    state.time           = d->time;
+    state.step           = d->step;
+    state.largest_inflow = d->largest_inflow;
+    state.output_count   = d->output_count;
+    state.pvd_records    = d->pvd_records;
+    if (dealii::Utilities::MPI::this_mpi_process(d->comm) == 0)
+      {
+        const std::size_t n = d->mesh.serial.points.size();
+        state.values.assign(8 * n, 0.);
+        std::vector<bool> seen(4 * n, false);
+        for (const auto &part : gathered)
+          for (std::size_t k = 0; k + 2 < part.size(); k += 3)
+            {
+              const auto        i      = static_cast<std::size_t>(part[k]);
+              const std::size_t vertex = i / 4, component = i % 4;
+              state.values[8 * vertex + component]     = part[k + 1];
+              state.values[8 * vertex + 4 + component] = part[k + 2];
+              seen[i]                                  = true;
+            }
+        AssertThrow(std::all_of(seen.begin(),
+                                seen.end(),
+                                [](bool b) { return b; }),
+                    dealii::ExcMessage("Checkpoint: some vertices carry no "
+                                       "degree of freedom."));
+      }
+    return state;
+  }
+
+
+
+  void
+  NavierStokes::load_state(const State &state)
+  {
+    const std::size_t n = d->mesh.serial.points.size();
+    AssertThrow(state.values.size() == 8 * n,
+                dealii::ExcMessage("Checkpoint: it holds " +
+                                   std::to_string(state.values.size() / 8) +
+                                   " vertices, but the mesh has " +
+                                   std::to_string(n) +
+                                   " (a checkpoint of another mesh?)."));
+    const dealii::IndexSet owned = d->dof.locally_owned_dofs();
+    for_owned_dofs(d->dof,
+                   *d->fe,
+                   d->mesh.serial,
+                   owned,
+                   [&](const auto         dof,
+                       const unsigned int vertex,
+                       const unsigned int component) {
+                     d->solution(dof) = state.values[8 * vertex + component];
+                     d->old_rate(dof) =
+                       state.values[8 * vertex + 4 + component];
+                   });
+    d->solution.compress(dealii::VectorOperation::insert);
+    d->old_rate.compress(dealii::VectorOperation::insert);
+    d->old_solution   = d->solution;
+    d->time           = state.time;
+    d->step           = state.step;
+    d->largest_inflow = state.largest_inflow;
+    d->output_count   = state.output_count;
+    d->pvd_records    = state.pvd_records;
+  }
+} // namespace kessel::threed
