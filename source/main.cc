@@ -31,9 +31,12 @@ Usage:
                                  RCR outlet is within TOL (default 0.01) of
                                  its periodic state
   kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N] [--output DIR]
-                 [--vtu]         run an svOneDSolver 1D input: svOneDSolver's
+                 [--vtu] [--resume]
+                                 run an svOneDSolver 1D input: svOneDSolver's
                                  .dat files and outlets.csv (and VTU/PVD for
-                                 ParaView) in DIR
+                                 ParaView) in DIR; until periodic, a
+                                 checkpoint after every cycle, and --resume
+                                 continues from the newest
   kessel run FILE.prm [--resume] run a Kessel parameter file; --resume: a 3D
                                  run continues from the newest checkpoint in
                                  its output directory (any number of ranks)
@@ -152,10 +155,12 @@ Usage:
                       << usage;
             return 2;
           }
-        if (resume && !ends_with(files[0], ".prm"))
+        if (resume && !ends_with(files[0], ".prm") &&
+            !(ends_with(files[0], ".in") && tolerance > 0.))
           {
             std::cerr << "kessel run: --resume continues a 3D run of a "
-                         "parameter file (FILE.prm)\n";
+                         "parameter file (FILE.prm) or a 1D run until "
+                         "periodic (MODEL.in --until-periodic)\n";
             return 2;
           }
         if (ends_with(files[0], ".in"))
@@ -171,7 +176,8 @@ Usage:
                                             tolerance,
                                             max_cycles,
                                             write_vtu,
-                                            std::cout);
+                                            std::cout,
+                                            resume);
           }
         if (ends_with(files[0], ".prm"))
           {

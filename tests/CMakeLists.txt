@@ -45,3 +45,8 @@ add_test(NAME cli/reproducible
 add_test(NAME cli/checkpoint_restart
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_restart.sh
           $<TARGET_FILE:kessel-bin>)
+add_test(NAME cli/oned_checkpoint
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/oned_checkpoint.sh
+          $<TARGET_FILE:kessel-bin>)
+set_tests_properties(cli/oned_checkpoint PROPERTIES
+  ENVIRONMENT "KESSEL_SHARED_DATA=${KESSEL_SHARED_DATA}")

@@ -10,13 +10,16 @@ namespace kessel::apps
              const double       until_periodic_tolerance,
              const unsigned int maximum_cycles,
              const bool         write_vtu,
-             std::ostream      &log)
+             std::ostream      &log,
+             const bool         resume)
   {
     const auto       model = oned::read_svoned(input);
     oned::RunOptions options;
     options.until_periodic_tolerance = until_periodic_tolerance;
     options.maximum_cycles           = maximum_cycles;
     options.write_vtu                = write_vtu;
+    options.checkpoints              = until_periodic_tolerance > 0.;
+    options.resume                   = resume;
     options.output_directory =
       output_directory.empty() ? "." : output_directory;
     oned::run(model, options, log);

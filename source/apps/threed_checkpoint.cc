@@ -2,70 +2,30 @@
 
 #include <kessel/apps/threed_checkpoint.h>
 #include <kessel/apps/threed_run.h>
-#include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 
 #include <boost/archive/binary_iarchive.hpp>
 #include <boost/archive/binary_oarchive.hpp>
 
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <regex>
 #include <sstream>
 
 namespace kessel::apps
 {
-  namespace
-  {
-    /// Marks the format and, at the end, a complete file.
-    const std::string magic = "kessel-3d-checkpoint-1", end_mark = "end";
-
-    /// (step, path) of the checkpoints in @p directory, oldest first.
-    std::vector<std::pair<unsigned long, std::string>>
-    checkpoints(const std::string &directory)
-    {
-      std::vector<std::pair<unsigned long, std::string>> found;
-      if (!std::filesystem::is_directory(directory))
-        return found;
-      const std::regex name("checkpoint-([0-9]+)\\.bin");
-      std::smatch      match;
-      for (const auto &entry : std::filesystem::directory_iterator(directory))
-        {
-          const std::string file = entry.path().filename().string();
-          if (std::regex_match(file, match, name))
-            found.emplace_back(std::stoul(match[1]), entry.path().string());
-        }
-      std::sort(found.begin(), found.end());
-      return found;
-    }
-  } // namespace
-
-
-
   std::string
   write_checkpoint(const std::string      &directory,
                    const ThreeDCheckpoint &checkpoint,
                    const unsigned int      keep)
   {
-    const std::string filename = directory + "/checkpoint-" +
-                                 std::to_string(checkpoint.solver.step) +
-                                 ".bin";
+    std::ostringstream data;
     {
-      base::AtomicFile file(filename);
-      {
-        boost::archive::binary_oarchive archive(file.stream());
-        archive << magic << checkpoint << end_mark;
-      }
-      file.commit();
+      boost::archive::binary_oarchive archive(data);
+      archive << checkpoint;
     }
-    auto existing = checkpoints(directory);
-    while (existing.size() > std::max(1u, keep))
-      {
-        std::filesystem::remove(existing.front().second);
-        existing.erase(existing.begin());
-      }
-    return filename;
+    return base::write_checkpoint_file(directory,
+                                       checkpoint.solver.step,
+                                       data.str(),
+                                       keep);
   }
 
 
@@ -75,40 +35,16 @@ namespace kessel::apps
                          std::string       &file,
                          std::ostream      &log)
   {
-    auto found = checkpoints(directory);
-    AssertThrow(!found.empty(),
-                dealii::ExcMessage("Resume: no checkpoint-<step>.bin in '" +
-                                   directory +
-                                   "' (a run writes them there with "
-                                   "Checkpoint/Steps between checkpoints or "
-                                   "at the end of every cardiac cycle)."));
-    for (auto it = found.rbegin(); it != found.rend(); ++it)
-      {
-        try
-          {
-            std::ifstream                   in(it->second, std::ios::binary);
-            boost::archive::binary_iarchive archive(in);
-            std::string                     head, tail;
-            ThreeDCheckpoint                checkpoint;
-            archive >> head;
-            AssertThrow(head == magic,
-                        dealii::ExcMessage("not a Kessel 3D checkpoint"));
-            archive >> checkpoint >> tail;
-            AssertThrow(tail == end_mark,
-                        dealii::ExcMessage("the file is incomplete"));
-            file = it->second;
-            return checkpoint;
-          }
-        catch (const std::exception &e)
-          {
-            log << "Resume: " << it->second
-                << " cannot be read, trying an older checkpoint\n";
-          }
-      }
-    AssertThrow(false,
-                dealii::ExcMessage("Resume: no checkpoint in '" + directory +
-                                   "' can be read."));
-    return {};
+    ThreeDCheckpoint checkpoint;
+    file = base::read_latest_checkpoint_file(
+      directory,
+      [&](const std::string &data) {
+        std::istringstream              in(data);
+        boost::archive::binary_iarchive archive(in);
+        archive >> checkpoint;
+      },
+      log);
+    return checkpoint;
   }
 } // namespace kessel::apps
 

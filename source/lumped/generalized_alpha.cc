@@ -83,6 +83,14 @@ namespace kessel::lumped
 
 
 
+  void
+  GeneralizedAlpha::refresh_jacobian()
+  {
+    factorized = false;
+  }
+
+
+
   unsigned int
   GeneralizedAlpha::n_factorizations() const
   {

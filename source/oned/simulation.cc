@@ -1,12 +1,18 @@
 #include <deal.II/base/exceptions.h>
 
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/lumped/generalized_alpha.h>
 #include <kessel/oned/field_output.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/system.h>
 #include <kessel/periodicity/monitor.h>
 #include <kessel/periodicity/report.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -65,6 +71,42 @@ namespace kessel::oned
               }
             file.commit();
           }
+    }
+  } // namespace
+
+
+
+  namespace
+  {
+    /// What a 1D run until periodic needs to continue after a cycle: the
+    /// state, the outlet history (the monitor is rebuilt from it), the
+    /// saved states of the cycle under way, the outlet models' states.
+    struct Checkpoint
+    {
+      unsigned int                     step = 0, n_cycles = 0, newton = 0;
+      std::vector<double>              y, ydot, times;
+      std::vector<std::vector<double>> outlet_values, saved;
+      std::vector<std::string>         outlets;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &step &n_cycles &newton &y &ydot &times &outlet_values &saved
+          &outlets;
+      }
+    };
+
+    std::vector<double>
+    to_std(const dealii::Vector<double> &v)
+    {
+      return std::vector<double>(v.begin(), v.end());
+    }
+
+    dealii::Vector<double>
+    to_dealii(const std::vector<double> &v)
+    {
+      return dealii::Vector<double>(v.begin(), v.end());
     }
   } // namespace
 
@@ -148,13 +190,93 @@ namespace kessel::oned
         }
     };
 
-    RunSummary summary;
-    record(0.);
-    saved.push_back(state.y);
+    RunSummary   summary;
+    unsigned int first = 1;
+    if (options.resume)
+      {
+        AssertThrow(until_periodic,
+                    dealii::ExcMessage("Resume: 1D runs write checkpoints "
+                                       "only when running until periodic."));
+        Checkpoint        c;
+        const std::string file = base::read_latest_checkpoint_file(
+          options.output_directory,
+          [&](const std::string &data) {
+            std::istringstream              in(data);
+            boost::archive::binary_iarchive archive(in);
+            archive >> c;
+            AssertThrow(c.y.size() == state.y.size() &&
+                          c.outlets.size() == system.outlets().size(),
+                        dealii::ExcMessage("a checkpoint of another model"));
+          },
+          log);
+        state.y       = to_dealii(c.y);
+        state.ydot    = to_dealii(c.ydot);
+        outlet_values = c.outlet_values;
+        for (const auto &s : c.saved)
+          saved.push_back(to_dealii(s));
+        for (std::size_t k = 0; k < c.outlets.size(); ++k)
+          {
+            std::istringstream in(c.outlets[k]);
+            system.outlets()[k].model->load(in);
+          }
+        // The monitor sees the history again: its RCR outlets' columns.
+        for (std::size_t t = 0; t < c.times.size(); ++t)
+          {
+            times.push_back(c.times[t]);
+            std::vector<double> qr, pr;
+            for (std::size_t i = 0; i < system.outlets().size(); ++i)
+              if (dynamic_cast<const coupling::RCROutlet *>(
+                    system.outlets()[i].model.get()))
+                {
+                  qr.push_back(outlet_values[t][2 * i]);
+                  pr.push_back(outlet_values[t][2 * i + 1]);
+                }
+            monitor->add_sample(c.times[t], qr, pr);
+          }
+        summary.n_steps                 = c.step;
+        summary.n_cycles                = c.n_cycles;
+        summary.total_newton_iterations = c.newton;
+        first                           = c.step + 1;
+        log << "Resuming from " << file << ": step " << c.step
+            << ", t = " << c.times.back() << " s, cycle " << c.n_cycles
+            << " done\n";
+      }
+    else
+      {
+        record(0.);
+        saved.push_back(state.y);
+      }
+    const auto checkpoint = [&](const unsigned int step) {
+      Checkpoint c;
+      c.step          = step;
+      c.n_cycles      = summary.n_cycles;
+      c.newton        = summary.total_newton_iterations;
+      c.y             = to_std(state.y);
+      c.ydot          = to_std(state.ydot);
+      c.times         = times;
+      c.outlet_values = outlet_values;
+      for (const auto &s : saved)
+        c.saved.push_back(to_std(s));
+      for (const auto &o : system.outlets())
+        {
+          std::ostringstream out;
+          o.model->save(out);
+          c.outlets.push_back(out.str());
+        }
+      std::ostringstream data;
+      {
+        boost::archive::binary_oarchive archive(data);
+        archive << c;
+      }
+      base::write_checkpoint_file(options.output_directory,
+                                  step,
+                                  data.str(),
+                                  2);
+    };
     const std::string history = options.output_directory + "/outlets.csv";
     try
       {
-        for (unsigned int i = 1; i <= n_steps; ++i)
+        for (unsigned int i = first; i <= n_steps; ++i)
           {
             summary.total_newton_iterations +=
               integrator.step(state, dt * (i - 1));
@@ -174,6 +296,11 @@ namespace kessel::oned
                         // Keep only the cycle that follows.
                         saved.clear();
                         saved.push_back(state.y);
+                        if (options.checkpoints)
+                          {
+                            checkpoint(i);
+                            integrator.refresh_jacobian();
+                          }
                       }
                   }
               }

@@ -49,22 +49,7 @@ resume() { # resume NP
     { echo "the resumed run failed:"; tail -20 resume.log; exit 1; }
 }
 compare() { # compare TITLE REFERENCE TOLERANCE
-  if awk -F, -v tol="$3" -v ref="$2" '
-      NR == FNR { line[FNR] = $0; n = FNR
-                  if (FNR > 1) for (j = 1; j <= NF; ++j) {
-                    s = $j < 0 ? -$j : $j; if (s > big[j]) big[j] = s }
-                  next }
-      { if (FNR > n) { print "extra row " FNR; bad = 1; exit }
-        split(line[FNR], a, ",")
-        if (FNR == 1) { if ($0 != line[1]) { print "header differs"; bad = 1 }; next }
-        for (j = 1; j <= NF; ++j) {
-          d = $j - a[j]; if (d < 0) d = -d
-          # relative to the value, or for values near zero (a flow
-          # through zero) to the largest of the column
-          s = a[j] < 0 ? -a[j] : a[j]; if (s < 1e-6 * big[j]) s = 1e-6 * big[j]
-          if (d > tol * (s > 1e-300 ? s : 1)) { print "row " FNR " column " j ": " $j " vs " a[j]; bad = 1; exit } } }
-      END { if (!bad && FNR != n) { print FNR " rows, reference " n; bad = 1 }; exit bad }' \
-      "$2" "$results/outlets.csv"; then
+  if sh "$source_dir/tests/cli/compare_csv.sh" "$2" "$results/outlets.csv" "$3"; then
     echo "ok: $1: outlets.csv equals the uninterrupted run's within $3 relative ($(wc -l < "$2") rows)"
     grep -o "Resuming from .*" resume.log | sed 's|.*/||; s|^|    |' 
   else

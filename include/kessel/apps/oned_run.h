@@ -10,6 +10,8 @@ namespace kessel::apps
    * `kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N]
    * [--output DIR]`: an svOneDSolver input, with svOneDSolver's text output
    * and Kessel's outlet history in DIR (default: the working directory).
+   * Running until periodic, a checkpoint at the end of every cycle;
+   * @p resume continues from the newest one in DIR.
    */
   int
   run_svoned(const std::string &input,
@@ -17,7 +19,8 @@ namespace kessel::apps
              const double       until_periodic_tolerance,
              const unsigned int maximum_cycles,
              const bool         write_vtu,
-             std::ostream      &log);
+             std::ostream      &log,
+             const bool         resume = false);
 } // namespace kessel::apps
 
 #endif

@@ -64,6 +64,12 @@ namespace kessel::lumped
     void
     set_increment_tolerance(const double tolerance);
 
+    /// Refactorise the Jacobian at the next step (as after construction):
+    /// a run restarted from a checkpoint and the run it continues then take
+    /// the same Newton iterates from there on.
+    void
+    refresh_jacobian();
+
     /// How often the Newton matrix was factorised so far.
     unsigned int
     n_factorizations() const;

@@ -28,6 +28,11 @@ namespace kessel::oned
     std::string output_directory = ".";
     /// Also write VTU files of the saved states and a PVD (for ParaView).
     bool write_vtu = false;
+    /// Running until periodic: write checkpoint-<step>.bin into the output
+    /// directory at the end of every cycle (the newest two are kept).
+    bool checkpoints = false;
+    /// Continue from the newest readable checkpoint there.
+    bool resume = false;
   };
 
   /// The solution along one segment at the end of a run (CGS): node

@@ -1,0 +1,35 @@
+#ifndef KESSEL_BASE_CHECKPOINT_FILE_H
+#define KESSEL_BASE_CHECKPOINT_FILE_H
+
+#include <functional>
+#include <ostream>
+#include <string>
+
+namespace kessel::base
+{
+  /**
+   * Writes @p data (a serialised run state) to
+   * @p directory/checkpoint-<step>.bin between a format mark and an end
+   * mark, under a temporary name renamed when complete (a crash while
+   * writing leaves the previous checkpoints intact), then removes all but
+   * the newest @p keep. Returns the file name.
+   */
+  std::string
+  write_checkpoint_file(const std::string  &directory,
+                        const unsigned long step,
+                        const std::string  &data,
+                        const unsigned int  keep);
+
+  /**
+   * Hands the data of the newest checkpoint in @p directory to @p load; if
+   * the file is incomplete or @p load throws, says so on @p log and tries
+   * the next older one. Returns the file that loaded; throws if none does.
+   */
+  std::string
+  read_latest_checkpoint_file(
+    const std::string                              &directory,
+    const std::function<void(const std::string &)> &load,
+    std::ostream                                   &log);
+} // namespace kessel::base
+
+#endif
