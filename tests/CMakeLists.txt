@@ -21,32 +21,13 @@ foreach(_area base lumped periodicity oned network threed initial)
   add_subdirectory(${_area})
 endforeach()
 
-# Command-line behaviour (exit codes, messages, no lost results).
-add_test(NAME cli/failed_runs_keep_results
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/failed_runs_keep_results.sh
-          $<TARGET_FILE:kessel-bin>)
-add_test(NAME cli/mesh_and_network
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/mesh_and_network.sh
-          $<TARGET_FILE:kessel-bin>)
-add_test(NAME cli/pipeline_aorta
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_aorta.sh
-          $<TARGET_FILE:kessel-bin>)
-add_test(NAME cli/example_3d
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/example_3d.sh
-          $<TARGET_FILE:kessel-bin>)
-add_test(NAME cli/bad_inputs
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_inputs.sh
-          $<TARGET_FILE:kessel-bin>)
-set_tests_properties(cli/bad_inputs PROPERTIES
-  ENVIRONMENT "KESSEL_SHARED_DATA=${KESSEL_SHARED_DATA}")
-add_test(NAME cli/reproducible
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproducible.sh
-          $<TARGET_FILE:kessel-bin>)
-add_test(NAME cli/checkpoint_restart
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_restart.sh
-          $<TARGET_FILE:kessel-bin>)
-add_test(NAME cli/oned_checkpoint
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/oned_checkpoint.sh
-          $<TARGET_FILE:kessel-bin>)
-set_tests_properties(cli/oned_checkpoint PROPERTIES
-  ENVIRONMENT "KESSEL_SHARED_DATA=${KESSEL_SHARED_DATA}")
+# Command-line behaviour (exit codes, messages, no lost results), each a
+# shell script tests/cli/<name>.sh run with the kessel executable.
+foreach(_script failed_runs_keep_results mesh_and_network pipeline_aorta
+        example_3d bad_inputs reproducible checkpoint_restart oned_checkpoint)
+  add_test(NAME cli/${_script}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/${_script}.sh
+            $<TARGET_FILE:kessel-bin>)
+  set_tests_properties(cli/${_script} PROPERTIES
+    ENVIRONMENT "KESSEL_SHARED_DATA=${KESSEL_SHARED_DATA}")
+endforeach()

@@ -33,15 +33,17 @@ namespace kessel::apps
   ThreeDCheckpoint
   read_latest_checkpoint(const std::string &directory,
                          std::string       &file,
+                         std::string       &data,
                          std::ostream      &log)
   {
     ThreeDCheckpoint checkpoint;
     file = base::read_latest_checkpoint_file(
       directory,
-      [&](const std::string &data) {
-        std::istringstream              in(data);
+      [&](const std::string &serialised) {
+        std::istringstream              in(serialised);
         boost::archive::binary_iarchive archive(in);
         archive >> checkpoint;
+        data = serialised;
       },
       log);
     return checkpoint;
@@ -94,22 +96,19 @@ namespace kessel::apps
   ThreeDRun::load_checkpoint(Simulation &simulation, std::ostream &log) const
   {
     const MPI_Comm comm = simulation.mesh.triangulation->get_communicator();
-    std::string    data, file;
+    // Rank 0 reads (and validates) the file; the others get its bytes.
+    std::string      data, file;
+    ThreeDCheckpoint checkpoint;
     base::on_root(comm, [&]() {
-      const ThreeDCheckpoint c =
-        read_latest_checkpoint(output_directory, file, log);
-      std::ostringstream              out;
-      boost::archive::binary_oarchive archive(out);
-      archive << c;
-      data = out.str();
+      checkpoint = read_latest_checkpoint(output_directory, file, data, log);
     });
     data = dealii::Utilities::MPI::broadcast(comm, data, 0);
-    ThreeDCheckpoint checkpoint;
-    {
-      std::istringstream              in(data);
-      boost::archive::binary_iarchive archive(in);
-      archive >> checkpoint;
-    }
+    if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
+      {
+        std::istringstream              in(data);
+        boost::archive::binary_iarchive archive(in);
+        archive >> checkpoint;
+      }
     simulation.solver->load_state(checkpoint.solver);
     const auto &faces = simulation.mesh.serial.faces;
     for (const auto &[id, model] : simulation.outlets)

@@ -53,11 +53,13 @@ namespace kessel::apps
   /**
    * The newest checkpoint in @p directory that reads back completely (an
    * unreadable one is reported on @p log and the next older one tried);
-   * its file name in @p file. Throws if there is none. Rank 0 only.
+   * its file name in @p file and its serialised form in @p data (for
+   * broadcasting to the other ranks). Throws if there is none. Rank 0 only.
    */
   ThreeDCheckpoint
   read_latest_checkpoint(const std::string &directory,
                          std::string       &file,
+                         std::string       &data,
                          std::ostream      &log);
 } // namespace kessel::apps
 
