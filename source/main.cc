@@ -30,6 +30,11 @@ Usage:
                                  --until-periodic, cycle by cycle until every
                                  RCR outlet is within TOL (default 0.01) of
                                  its periodic state
+  kessel run IN.json --output DIR [--until-periodic [TOL]] [--resume]
+                                 the same with zerod.csv, outlets.csv and
+                                 periodicity.csv in DIR; until periodic, a
+                                 checkpoint after every cycle, and --resume
+                                 continues from the newest
   kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N] [--output DIR]
                  [--vtu] [--resume]
                                  run an svOneDSolver 1D input: svOneDSolver's
@@ -38,8 +43,9 @@ Usage:
                                  checkpoint after every cycle, and --resume
                                  continues from the newest
   kessel run FILE.prm [--resume] run a Kessel parameter file; --resume: a 3D
-                                 run continues from the newest checkpoint in
-                                 its output directory (any number of ranks)
+                                 run (any number of ranks) or a 0D run until
+                                 periodic continues from the newest
+                                 checkpoint in its output directory
   kessel FILE.prm | FILE.json    the same as `kessel run FILE`
   kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] [--output DIR]
                  [--plot] [--start T0]
@@ -156,11 +162,12 @@ Usage:
             return 2;
           }
         if (resume && !ends_with(files[0], ".prm") &&
-            !(ends_with(files[0], ".in") && tolerance > 0.))
+            !(tolerance > 0. && !output_directory.empty()))
           {
-            std::cerr << "kessel run: --resume continues a 3D run of a "
-                         "parameter file (FILE.prm) or a 1D run until "
-                         "periodic (MODEL.in --until-periodic)\n";
+            std::cerr << "kessel run: --resume continues a run of a "
+                         "parameter file (FILE.prm) or a 0D or 1D run until "
+                         "periodic (IN.json|MODEL.in --until-periodic --output "
+                         "DIR)\n";
             return 2;
           }
         if (ends_with(files[0], ".in"))
@@ -195,7 +202,9 @@ Usage:
                                          files.size() == 2 ? files[1] : "",
                                          std::cout,
                                          tolerance,
-                                         max_cycles);
+                                         max_cycles,
+                                         output_directory,
+                                         resume);
       }
     std::cerr << "kessel: unknown command '" << args[0] << "'\n\n" << usage;
     return 2;

@@ -3,6 +3,7 @@
 
 #include <kessel/apps/lumped_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/base/run_info.h>
 #include <kessel/base/table.h>
 #include <kessel/lumped/output.h>
@@ -10,6 +11,11 @@
 #include <kessel/lumped/svzerod_reader.h>
 #include <kessel/periodicity/monitor.h>
 #include <kessel/periodicity/report.h>
+
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <filesystem>
 #include <iomanip>
@@ -44,10 +50,33 @@ namespace kessel::apps
       log << s.str();
     }
 
+    /// What a 0D run until periodic needs to continue after a cycle: the
+    /// simulator's snapshot and the samples its periodicity monitor saw.
+    struct Checkpoint
+    {
+      lumped::Snapshot                 snapshot;
+      std::vector<double>              times;
+      std::vector<std::vector<double>> flows, pressures;
+      std::vector<std::string>         outlets;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        auto    &r = snapshot.results;
+        archive &snapshot.step &snapshot.state.y &snapshot.state.ydot &r
+          .times &r.y &r.ydot &r.n_time_steps &r.total_newton_iterations &r
+          .max_newton_iterations &times &flows &pressures &outlets;
+      }
+    };
+
     /**
      * Runs @p model; with a positive @p tolerance cycle by cycle (at most
      * @p maximum_cycles) until a periodicity::Monitor on its RCR outlets
-     * says every outlet is periodic, reporting that to @p log.
+     * says every outlet is periodic, reporting that to @p log. Running until
+     * periodic with a @p checkpoint_directory writes a checkpoint there at
+     * every cycle end (the newest two are kept); @p resume continues from
+     * the newest one.
      */
     lumped::Results
     run_model(lumped::Model                          &model,
@@ -55,25 +84,82 @@ namespace kessel::apps
               const double                            tolerance,
               const unsigned int                      maximum_cycles,
               std::ostream                           &log,
-              std::unique_ptr<periodicity::Analysis> &analysis)
+              std::unique_ptr<periodicity::Analysis> &analysis,
+              const std::string                      &checkpoint_directory = "",
+              const bool                              resume = false)
     {
+      AssertThrow(!resume || (tolerance > 0. && !checkpoint_directory.empty()),
+                  dealii::ExcMessage(
+                    "Resume: 0D runs write checkpoints only when running "
+                    "until periodic into an output directory."));
       if (tolerance <= 0.)
         return lumped::simulate(model, start);
 
       std::vector<periodicity::Monitor::Outlet> outlets;
       std::vector<unsigned int>                 connections;
+      std::vector<std::string>                  names;
       for (const auto &b : model.boundaries)
         if (b.rcr)
           {
             outlets.push_back({b.name, *b.rcr});
             connections.push_back(b.connection);
+            names.push_back(b.name);
           }
       periodicity::Monitor monitor(outlets, model.period, tolerance);
       model.parameters.number_of_cardiac_cycles = maximum_cycles;
       model.parameters.use_cycle_to_cycle_error = false;
       const auto         &net                   = model.network;
       std::vector<double> flows(outlets.size()), pressures(outlets.size());
-      auto                results = lumped::simulate(
+      // Every sample the monitor saw, for the checkpoints.
+      Checkpoint seen;
+      seen.outlets   = names;
+      const auto add = [&](const double               t,
+                           const std::vector<double> &q,
+                           const std::vector<double> &p) {
+        monitor.add_sample(t, q, p);
+        if (!checkpoint_directory.empty())
+          {
+            seen.times.push_back(t);
+            seen.flows.push_back(q);
+            seen.pressures.push_back(p);
+          }
+      };
+
+      std::unique_ptr<Checkpoint> resumed;
+      if (resume)
+        {
+          resumed         = std::make_unique<Checkpoint>();
+          const auto file = base::read_latest_checkpoint_file(
+            checkpoint_directory,
+            [&](const std::string &data) {
+              std::istringstream              in(data);
+              boost::archive::binary_iarchive archive(in);
+              archive >> *resumed;
+              AssertThrow(resumed->outlets == names &&
+                            resumed->snapshot.state.y.size() ==
+                              net.n_unknowns(),
+                          dealii::ExcMessage("a checkpoint of another model"));
+            },
+            log);
+          for (std::size_t k = 0; k < resumed->times.size(); ++k)
+            add(resumed->times[k], resumed->flows[k], resumed->pressures[k]);
+          log << "Resuming from " << file << ": step " << resumed->snapshot.step
+              << ", t = " << resumed->times.back() << " s\n";
+        }
+      const auto checkpoint = [&](const lumped::Snapshot &snapshot) {
+        seen.snapshot = snapshot;
+        std::ostringstream data;
+        {
+          boost::archive::binary_oarchive archive(data);
+          archive << seen;
+        }
+        base::write_checkpoint_file(checkpoint_directory,
+                                    snapshot.step,
+                                    data.str(),
+                                    2);
+      };
+
+      auto results = lumped::simulate(
         model,
         start,
         [&](unsigned int, const lumped::State &) {
@@ -82,11 +168,15 @@ namespace kessel::apps
         [&](const double t, const lumped::State &state) {
           for (std::size_t i = 0; i < connections.size(); ++i)
             {
-              flows[i] = state.y[net.flow_index(connections[i])];
+              flows[i]     = state.y[net.flow_index(connections[i])];
               pressures[i] = state.y[net.pressure_index(connections[i])];
             }
-          monitor.add_sample(t, flows, pressures);
-        });
+          add(t, flows, pressures);
+        },
+        checkpoint_directory.empty() ?
+          std::function<void(const lumped::Snapshot &)>() :
+          checkpoint,
+        resumed ? &resumed->snapshot : nullptr);
       analysis = std::make_unique<periodicity::Analysis>(monitor.analysis());
       periodicity::print_periodicity_report(*analysis, log);
       if (analysis->converged)
@@ -220,6 +310,7 @@ namespace kessel::apps
       reference =
         base::Table::read(reference_file).without_names(skipped_names);
 
+    std::filesystem::create_directories(output_directory);
     std::unique_ptr<periodicity::Analysis> analysis;
     const auto                             results =
       run_model(*model,
@@ -228,10 +319,11 @@ namespace kessel::apps
                 until_periodic_tolerance,
                 maximum_cycles,
                 log,
-                analysis);
+                analysis,
+                until_periodic_tolerance > 0. ? output_directory : "",
+                resume);
     print_summary(*model, results, log);
 
-    std::filesystem::create_directories(output_directory);
     if (!used_parameters.empty())
       base::write_used_parameters(output_directory,
                                   used_parameters,
@@ -293,8 +385,26 @@ namespace kessel::apps
               const std::string &output,
               std::ostream      &log,
               const double       until_periodic_tolerance,
-              const unsigned int maximum_cycles)
+              const unsigned int maximum_cycles,
+              const std::string &output_directory,
+              const bool         resume)
   {
+    if (!output_directory.empty())
+      {
+        AssertThrow(output.empty(),
+                    dealii::ExcMessage("kessel run IN.json: give either "
+                                       "OUT.csv or --output DIR."));
+        LumpedRun run;
+        run.input_file               = input;
+        run.output_directory         = output_directory;
+        run.until_periodic_tolerance = until_periodic_tolerance;
+        run.maximum_cycles           = maximum_cycles;
+        run.resume                   = resume;
+        return run.run(log);
+      }
+    AssertThrow(!resume,
+                dealii::ExcMessage("--resume: a 0D run continues from the "
+                                   "checkpoints of --output DIR."));
     auto                                   model = read_model(input);
     std::unique_ptr<periodicity::Analysis> analysis;
     // With the CSV on standard output, reports go to standard error.

@@ -74,14 +74,11 @@ namespace kessel::apps
           run.resume          = run.resume || resume;
           return run.run(log);
         }
-      AssertThrow(!resume,
-                  dealii::ExcMessage("--resume: only 3D runs (Model = "
-                                     "navier-stokes) write checkpoints; a 0D "
-                                     "run repeats in seconds."));
       LumpedRun run;
       run.parse_parameters(prm, directory);
       run.parameter_file  = filename;
       run.used_parameters = base::parameter_text(prm);
+      run.resume          = resume;
       return run.run(log);
     });
   }

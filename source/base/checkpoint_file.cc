@@ -70,13 +70,14 @@ namespace kessel::base
     std::ostream                                   &log)
   {
     const auto found = checkpoints(directory);
-    AssertThrow(!found.empty(),
-                dealii::ExcMessage(
-                  "Resume: no checkpoint-<step>.bin in '" + directory +
-                  "' (runs write them there: 3D runs with Checkpoint/Steps "
-                  "between checkpoints and at the end of every cycle of a "
-                  "run until periodic, 1D runs until periodic at the end of "
-                  "every cycle)."));
+    AssertThrow(
+      !found.empty(),
+      dealii::ExcMessage(
+        "Resume: no checkpoint-<step>.bin in '" + directory +
+        "' (runs write them there: 3D runs with Checkpoint/Steps "
+        "between checkpoints and at the end of every cycle of a "
+        "run until periodic, 0D and 1D runs until periodic at the end "
+        "of every cycle)."));
     for (auto it = found.rbegin(); it != found.rend(); ++it)
       {
         try

@@ -51,7 +51,9 @@ namespace kessel::lumped
     Model                                                  &model,
     const StartDerivative                                   start,
     const std::function<bool(unsigned int, const State &)> &cycle_callback,
-    const std::function<void(double, const State &)>       &step_callback)
+    const std::function<void(double, const State &)>       &step_callback,
+    const std::function<void(const Snapshot &)>            &checkpoint,
+    const Snapshot                                         *resume)
   {
     const SimulationParameters &p       = model.parameters;
     Network                    &network = model.network;
@@ -143,10 +145,37 @@ namespace kessel::lumped
     };
 
     unsigned int counter = 0;
-    store(0);
-    if (step_callback)
-      step_callback(0., state);
-    for (unsigned int i = 1; i < n_steps; ++i)
+    unsigned int first   = 1;
+    if (resume)
+      {
+        AssertThrow(resume->step % steps_per_cycle == 0 &&
+                      resume->step < n_steps &&
+                      resume->state.y.size() == state.y.size(),
+                    dealii::ExcMessage(
+                      "The checkpoint does not belong to this model and "
+                      "number of cycles."));
+        state                = resume->state;
+        results.times        = resume->results.times;
+        results.y            = resume->results.y;
+        results.ydot         = resume->results.ydot;
+        results.n_time_steps = resume->results.n_time_steps;
+        results.total_newton_iterations =
+          resume->results.total_newton_iterations;
+        results.max_newton_iterations = resume->results.max_newton_iterations;
+        first                         = resume->step + 1;
+        // The buffers as they were at that cycle end.
+        if (p.output_all_cycles)
+          counter = resume->step % p.output_interval;
+        else
+          store(resume->step);
+      }
+    else
+      {
+        store(0);
+        if (step_callback)
+          step_callback(0., state);
+      }
+    for (unsigned int i = first; i < n_steps; ++i)
       {
         const unsigned int iterations = integrator.step(state, dt * (i - 1));
         results.total_newton_iterations += iterations;
@@ -183,6 +212,13 @@ namespace kessel::lumped
           {
             results.n_cycles = i / steps_per_cycle;
             break;
+          }
+        if (checkpoint && i + 1 < n_steps)
+          {
+            checkpoint(Snapshot{i, state, results});
+            // A restarted run starts with a fresh Newton matrix: so does
+            // this one, so that both take the same iterates.
+            integrator.refresh_jacobian();
           }
       }
     return results;

@@ -38,6 +38,9 @@ namespace kessel::apps
     /// Run cycle by cycle until every RCR outlet is periodic (0: off).
     double       until_periodic_tolerance = 0.;
     unsigned int maximum_cycles           = 500;
+    /// Continue a run until periodic from its newest checkpoint in the
+    /// output directory (`kessel run FILE.prm --resume`).
+    bool resume = false;
 
     std::string              reference_file;
     std::vector<std::string> reference_columns;
@@ -50,13 +53,19 @@ namespace kessel::apps
    * an svZeroDSolver input written as svZeroDSolver does (to standard output
    * without OUT.csv); with a tolerance, cycle by cycle until every RCR
    * outlet is within TOL of its periodic state. Returns the exit code.
+   * With @p output_directory instead of OUT.csv (`--output DIR`), the results
+   * go there as for a parameter file (zerod.csv, outlets.csv,
+   * periodicity.csv), a run until periodic checkpoints there at every cycle
+   * end, and @p resume (`--resume`) continues from the newest checkpoint.
    */
   int
   run_svzerod(const std::string &input,
               const std::string &output,
               std::ostream      &log,
               const double       until_periodic_tolerance = 0.,
-              const unsigned int maximum_cycles           = 500);
+              const unsigned int maximum_cycles           = 500,
+              const std::string &output_directory         = "",
+              const bool         resume                   = false);
 } // namespace kessel::apps
 
 #endif

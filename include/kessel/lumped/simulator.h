@@ -25,6 +25,19 @@ namespace kessel::lumped
     double       time_step               = 0.;
   };
 
+  /**
+   * Where a run stands at the end of a cycle: what it needs to continue
+   * (checkpoint and restart of runs until periodic) with the same iterates.
+   */
+  struct Snapshot
+  {
+    /// Steps taken so far, a whole number of cycles.
+    unsigned int step = 0;
+    State        state;
+    /// What the run had stored (all cycles, or the last completed one).
+    Results results;
+  };
+
   /// How the transient run starts.
   enum class StartDerivative
   {
@@ -50,13 +63,19 @@ namespace kessel::lumped
    * the run after that cycle (used for run-until-periodic).
    * @p step_callback, if given, sees the start state and the state after
    * every step with its time.
+   * @p checkpoint, if given, receives a Snapshot at the end of every cycle
+   * after which the run goes on. With @p resume, the run starts as usual
+   * (steady start, blocks' start state), then continues from the snapshot;
+   * the step callback does not see the steps the snapshot holds.
    */
   Results
   simulate(
     Model                &model,
     const StartDerivative start = StartDerivative::svzerod,
     const std::function<bool(unsigned int, const State &)> &cycle_callback = {},
-    const std::function<void(double, const State &)>       &step_callback = {});
+    const std::function<void(double, const State &)>       &step_callback  = {},
+    const std::function<void(const Snapshot &)>            &checkpoint     = {},
+    const Snapshot                                         *resume = nullptr);
 } // namespace kessel::lumped
 
 #endif
