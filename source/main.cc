@@ -5,6 +5,7 @@
 #include <kessel/apps/geometry.h>
 #include <kessel/apps/lumped_run.h>
 #include <kessel/apps/oned_run.h>
+#include <kessel/apps/parameter_reference.h>
 #include <kessel/apps/periodicity.h>
 #include <kessel/apps/pipeline.h>
 #include <kessel/apps/run.h>
@@ -76,7 +77,12 @@ Usage:
                                  (map.vtu with CenterlineId, BranchId,
                                  RadialCoordinate, SectionArea, Tangent,
                                  velocity, pressure)
-  kessel --print-parameters      print every parameter with its default
+  kessel --print-parameters [prm|markdown|json|units]
+                                 every parameter with its default, allowed
+                                 values and meaning (PRM, Markdown as in
+                                 doc/parameters.md, or deal.II's JSON);
+                                 units: list real-valued entries whose
+                                 description names no unit
   kessel --help                  this text
   kessel --version               version and git revision
 )";
@@ -107,8 +113,29 @@ Usage:
       {
         dealii::ParameterHandler prm;
         kessel::apps::declare_parameters(prm);
-        prm.print_parameters(std::cout,
-                             dealii::ParameterHandler::OutputStyle::PRM);
+        const std::string format = args.size() > 1 ? args[1] : "prm";
+        if (format == "markdown")
+          kessel::apps::print_parameters_markdown(prm, std::cout);
+        else if (format == "json")
+          prm.print_parameters(std::cout,
+                               dealii::ParameterHandler::OutputStyle::JSON);
+        else if (format == "units")
+          {
+            // Real-valued entries whose description names no unit.
+            const auto missing = kessel::apps::entries_without_units(prm);
+            for (const auto &m : missing)
+              std::cout << m << '\n';
+            return missing.empty() ? 0 : 1;
+          }
+        else if (format == "prm")
+          prm.print_parameters(std::cout,
+                               dealii::ParameterHandler::OutputStyle::PRM);
+        else
+          {
+            std::cerr
+              << "kessel --print-parameters [prm|markdown|json|units]\n";
+            return 2;
+          }
         return 0;
       }
     if (args[0] == "mesh")

@@ -75,16 +75,17 @@ namespace kessel::apps
                       dealii::Patterns::Double(0., 1.),
                       "The 1D model runs until every RCR outlet is within "
                       "this fraction of its periodic state.");
-    prm.declare_entry("1D wall stiffness factor",
-                      "10",
-                      dealii::Patterns::Double(1.),
-                      "Multiplies the Olufsen wall stiffness (k1, k3) of "
-                      "the 1D model for the 1d initial condition. The 3D "
-                      "walls are rigid; a compliant 1D model stores volume "
-                      "in systole that the 3D model does not, its outlet "
-                      "flows lag, and its capacitors end the cycle charged "
-                      "differently (on the demo: 1.6 % asymptotic error "
-                      "after cycle 1 with 1, 0.7 % with 10).");
+    prm.declare_entry(
+      "1D wall stiffness factor",
+      "10",
+      dealii::Patterns::Double(1.),
+      "Multiplies the Olufsen wall stiffness (k1, k3) of "
+      "the 1D model for the 1d initial condition (dimensionless). The 3D "
+      "walls are rigid; a compliant 1D model stores volume "
+      "in systole that the 3D model does not, its outlet "
+      "flows lag, and its capacitors end the cycle charged "
+      "differently (on the demo: 1.6 % asymptotic error "
+      "after cycle 1 with 1, 0.7 % with 10).");
     prm.declare_entry("1D maximum cycles",
                       "60",
                       dealii::Patterns::Integer(1),
