@@ -65,6 +65,7 @@ namespace kessel::apps
       std::string p = pattern;
       if (p.size() > 1 && p.front() == '[' && p.back() == ']')
         p = p.substr(1, p.size() - 2);
+      p = std::regex_replace(p, std::regex("MAX_DOUBLE"), "inf");
       p = std::regex_replace(p, std::regex("-?1\\.79769e\\+308"), "inf");
       p = std::regex_replace(p, std::regex("-?2147483647"), "inf");
       p = std::regex_replace(p, std::regex("4294967295"), "inf");
