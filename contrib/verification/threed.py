@@ -39,12 +39,12 @@ def main(build):
             rows.append((kind, edges, int(m.group(4)), int(m.group(5)), cap,
                          interior, fe))
     print("| mesh | edges per circle | cells | nodes | cap-to-cap |"
-          " interior | interior, geometry factored out | rate |")
+          " interior | interior, geometry factored out | its rate |")
     print("|---|---|---|---|---|---|---|---|")
     for k, r in enumerate(rows):
         rate = ""
         if k and rows[k - 1][0] == r[0]:
-            rate = "%.1f" % math.log2(abs(rows[k - 1][5]) / abs(r[5]))
+            rate = "%.1f" % math.log2(abs(rows[k - 1][6]) / abs(r[6]))
         print("| %s | %d | %d | %d | %.2f %% | %.2f %% | %.2f %% | %s |" %
               (r[0], r[1], r[2], r[3], r[4], r[5], r[6], rate))
     plt.figure(figsize=(5.5, 4))
