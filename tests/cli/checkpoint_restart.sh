@@ -24,6 +24,7 @@ source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cp "$source_dir/parameters/rcr-pipe.prm" "$source_dir/parameters/pipe_inflow.flow" "$dir/"
+. "$source_dir/tests/cli/wait_for.sh"
 cd "$dir" || exit 1
 sed -e 's/set Number of time steps   = 300/set Number of time steps = 160/' \
     -e 's/    set Fields every = 25/    set Fields every = 0/' \
@@ -38,11 +39,6 @@ launch() { # launch NP: kessel in the background in its own process group
   rm -rf "$results"
   setsid mpirun -np "$1" --oversubscribe "$kessel" run run.prm > run.log 2>&1 &
   pid=$!
-}
-wait_for() { # wait_for FILE: until it exists (at most 120 s)
-  i=0
-  while [ ! -f "$1" ] && [ $i -lt 1200 ]; do sleep 0.1; i=$((i + 1)); done
-  [ -f "$1" ] || { echo "no $1 after 120 s"; cat run.log; exit 1; }
 }
 resume() { # resume NP
   mpirun -np "$1" --oversubscribe "$kessel" run run.prm --resume > resume.log 2>&1 ||
@@ -69,7 +65,7 @@ done
 for case in "1 1 1e-10" "2 2 1e-10" "2 1 1e-6"; do
   set -- $case
   launch "$1"
-  wait_for "$results/checkpoint-60.bin"
+  wait_for "$results/checkpoint-60.bin" 120 run.log
   # mpirun starts the ranks in their own process groups of its session.
   pkill -KILL -s "$pid"
   wait "$pid" 2> /dev/null
@@ -85,7 +81,7 @@ done
 rm -rf "$results"
 "$kessel" run run.prm > run.log 2>&1 &
 pid=$!
-wait_for "$results/checkpoint-40.bin"
+wait_for "$results/checkpoint-40.bin" 120 run.log
 kill -TERM "$pid"
 wait "$pid"
 status=$?
@@ -99,7 +95,7 @@ compare "SIGTERM, resumed" reference-1.csv 1e-10
 
 # A damaged newest checkpoint: the one before it is used.
 launch 1
-wait_for "$results/checkpoint-80.bin"
+wait_for "$results/checkpoint-80.bin" 120 run.log
 pkill -KILL -s "$pid"
 wait "$pid" 2> /dev/null
 newest=$(ls "$results"/checkpoint-*.bin | sort -t- -k2 -n | tail -1)
@@ -124,7 +120,7 @@ grep -q "Periodic after" ref.log || { echo "the run until periodic did not end p
 cp "$results/outlets.csv" reference-periodic.csv
 cp "$results/periodicity.csv" reference-periodicity.csv
 launch 1
-wait_for "$results/checkpoint-50.bin"
+wait_for "$results/checkpoint-50.bin" 120 run.log
 pkill -KILL -s "$pid"
 wait "$pid" 2> /dev/null
 resume 1

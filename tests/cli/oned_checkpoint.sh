@@ -18,6 +18,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir" || exit 1
 failures=0
+. "$source_dir/tests/cli/wait_for.sh"
 
 "$kessel" run "$model" --until-periodic 0.001 --output reference > ref.log 2>&1 ||
   { tail ref.log; exit 1; }
@@ -31,14 +32,9 @@ steps=$(awk 'END { print NR - 2 }' reference/outlets.csv)
 per_cycle=$(( steps / $(echo "$cycles" | grep -o "[0-9]*") ))
 "$kessel" run "$model" --until-periodic 0.001 --output run > run.log 2>&1 &
 pid=$!
-i=0
-while [ ! -f "run/checkpoint-$((3 * per_cycle)).bin" ] && [ $i -lt 3000 ]; do
-  sleep 0.05; i=$((i + 1))
-done
+wait_for "run/checkpoint-$((3 * per_cycle)).bin" 150 run.log
 kill -KILL "$pid" 2> /dev/null
 wait "$pid" 2> /dev/null
-[ -f "run/checkpoint-$((3 * per_cycle)).bin" ] ||
-  { echo "no checkpoint of cycle 3"; cat run.log; exit 1; }
 echo "killed after the checkpoint of cycle 3 (step $((3 * per_cycle)))"
 "$kessel" run "$model" --until-periodic 0.001 --output run --resume > resume.log 2>&1 ||
   { echo "FAIL: the resumed run failed"; tail resume.log; exit 1; }

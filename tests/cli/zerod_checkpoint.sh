@@ -15,6 +15,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cd "$dir" || exit 1
 failures=0
+. "$source_dir/tests/cli/wait_for.sh"
 sed -e 's/"number_of_time_pts_per_cardiac_cycle": 501/"number_of_time_pts_per_cardiac_cycle": 10001/' \
     -e 's/"steady_initial": true/"steady_initial": false/' \
     "$source_dir/parameters/bifurcation_rcr.json" > model.json
@@ -32,14 +33,9 @@ ls reference/checkpoint-*.bin > /dev/null 2>&1 ||
 
 "$kessel" run model.json --until-periodic 0.0001 --output run > run.log 2>&1 &
 pid=$!
-i=0
-while [ ! -f "run/checkpoint-$((2 * per_cycle)).bin" ] && [ $i -lt 3000 ]; do
-  sleep 0.02; i=$((i + 1))
-done
+wait_for "run/checkpoint-$((2 * per_cycle)).bin" 60 run.log
 kill -KILL "$pid" 2> /dev/null
 wait "$pid" 2> /dev/null
-[ -f "run/checkpoint-$((2 * per_cycle)).bin" ] ||
-  { echo "no checkpoint of cycle 2"; cat run.log; exit 1; }
 if [ -f run/outlets.csv ]; then
   echo "FAIL: the run ended before it was killed"; exit 1
 fi
