@@ -52,9 +52,12 @@ def workdir(name):
     return d
 
 
-def figure(name):
+def save(name, fig=None):
+    """Writes fig (default: the current figure) to doc/verification/name."""
+    fig = fig or plt.gcf()
     os.makedirs(FIGURES, exist_ok=True)
-    return os.path.join(FIGURES, name)
+    fig.tight_layout()
+    fig.savefig(os.path.join(FIGURES, name), dpi=120)
 
 
 def machine():

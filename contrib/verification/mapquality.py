@@ -28,7 +28,7 @@ import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-from common import DYN_PER_MMHG, figure, plt, read_csv
+from common import DYN_PER_MMHG, plt, read_csv, save
 
 
 def read(path):
@@ -136,8 +136,7 @@ def main(results, centerline, truth_start="zero"):
     ax2.set_ylabel("section flow u.n (cm^3/s)")
     ax2.grid(alpha=0.3)
     fig.suptitle("Phase 0: %s" % os.path.basename(os.path.normpath(results)))
-    fig.tight_layout()
-    fig.savefig(figure("map_quality.png"), dpi=120)
+    save("map_quality.png", fig)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ import os
 import re
 import time
 
-from common import SHARED, figure, plt, read_csv, run, workdir
+from common import SHARED, plt, read_csv, run, save, workdir
 
 
 def main():
@@ -48,8 +48,7 @@ def main():
         ax.set_ylabel("asymptotic error (%)")
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6, ncol=2)
-    fig.tight_layout()
-    fig.savefig(figure("oned_periodic.png"), dpi=120)
+    save("oned_periodic.png", fig)
 
 
 if __name__ == "__main__":

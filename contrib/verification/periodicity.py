@@ -22,7 +22,7 @@ import re
 
 import numpy as np
 
-from common import SHARED, figure, plt, read_csv, run, workdir, write_json
+from common import SHARED, plt, read_csv, run, save, workdir, write_json
 
 T = 1.0
 KNOTS = np.linspace(0.0, T, 41)
@@ -109,8 +109,7 @@ def theory():
     plt.title("Zero initial condition, one RCR")
     plt.legend()
     plt.grid(alpha=0.3)
-    plt.tight_layout()
-    plt.savefig(figure("periodicity_ninf.png"), dpi=120)
+    save("periodicity_ninf.png")
 
     plt.figure(figsize=(5.5, 4))
     plt.plot(x, 1.0 / (np.exp(1.0 / x) - 1.0), "-",
@@ -124,8 +123,7 @@ def theory():
     plt.ylabel("alpha")
     plt.legend()
     plt.grid(alpha=0.3)
-    plt.tight_layout()
-    plt.savefig(figure("periodicity_alpha.png"), dpi=120)
+    save("periodicity_alpha.png")
 
     asym, cyc = curves
     cycles = np.arange(1, len(asym) + 1)
@@ -138,8 +136,7 @@ def theory():
     plt.title("tau/T = 4.4 from rest")
     plt.legend()
     plt.grid(True, which="both", alpha=0.3)
-    plt.tight_layout()
-    plt.savefig(figure("periodicity_errors.png"), dpi=120)
+    save("periodicity_errors.png")
     print("\ntau/T = 4.4: cyclic error <= 1 %% after %d cycles, asymptotic"
           " error <= 1 %% after %d" % (cycles_to(cyc[1:], 0.01) + 1,
                                          cycles_to(asym, 0.01)))

@@ -20,7 +20,7 @@ import sys
 
 import numpy as np
 
-from common import figure, plt, read_csv
+from common import plt, read_csv, save
 
 ORDER = ["zero", "steady", "1d", "zero+newton", "steady+newton",
          "1d+newton"]
@@ -77,8 +77,7 @@ def main(arguments):
         ax.set_title(name)
         ax.set_ylabel("cycles to <= 1 %")
         ax.legend()
-    fig.tight_layout()
-    fig.savefig(figure("initialisation_cycles.png"), dpi=120)
+    save("initialisation_cycles.png", fig)
 
 
 if __name__ == "__main__":

@@ -15,7 +15,7 @@ import re
 import subprocess
 import sys
 
-from common import ROOT, figure, plt
+from common import ROOT, plt, save
 
 
 def main(build):
@@ -62,8 +62,7 @@ def main(build):
     plt.title("Steady Poiseuille (R 0.5, L 4 cm)")
     plt.legend(fontsize=8)
     plt.grid(True, which="both", alpha=0.3)
-    plt.tight_layout()
-    plt.savefig(figure("poiseuille_convergence.png"), dpi=120)
+    save("poiseuille_convergence.png")
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ import re
 
 import numpy as np
 
-from common import ROOT, SHARED, figure, plt, read_csv, run, workdir, write_json
+from common import ROOT, SHARED, plt, read_csv, run, save, workdir, write_json
 
 T, Q0, Q1 = 1.0, 5.0, 4.0
 RP, C, RD, R_VESSEL = 121.0, 1.5e-3, 1212.0, 100.0
@@ -135,8 +135,7 @@ def convergence():
     plt.title("RCR from rest, 3 cycles, tau/T = 1.8")
     plt.legend()
     plt.grid(True, which="both", alpha=0.3)
-    plt.tight_layout()
-    plt.savefig(figure("zerod_convergence.png"), dpi=120)
+    save("zerod_convergence.png")
 
 
 def svzerod_cases():
