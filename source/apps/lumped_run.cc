@@ -12,8 +12,6 @@
 #include <kessel/periodicity/monitor.h>
 #include <kessel/periodicity/report.h>
 
-#include <boost/archive/binary_iarchive.hpp>
-#include <boost/archive/binary_oarchive.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
@@ -132,9 +130,7 @@ namespace kessel::apps
           const auto file = base::read_latest_checkpoint_file(
             checkpoint_directory,
             [&](const std::string &data) {
-              std::istringstream              in(data);
-              boost::archive::binary_iarchive archive(in);
-              archive >> *resumed;
+              base::deserialise(data, *resumed);
               AssertThrow(resumed->outlets == names &&
                             resumed->snapshot.state.y.size() ==
                               net.n_unknowns(),
@@ -148,14 +144,9 @@ namespace kessel::apps
         }
       const auto checkpoint = [&](const lumped::Snapshot &snapshot) {
         seen.snapshot = snapshot;
-        std::ostringstream data;
-        {
-          boost::archive::binary_oarchive archive(data);
-          archive << seen;
-        }
         base::write_checkpoint_file(checkpoint_directory,
                                     snapshot.step,
-                                    data.str(),
+                                    base::serialise(seen),
                                     2);
       };
 

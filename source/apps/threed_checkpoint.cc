@@ -5,9 +5,6 @@
 #include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 
-#include <boost/archive/binary_iarchive.hpp>
-#include <boost/archive/binary_oarchive.hpp>
-
 #include <sstream>
 
 namespace kessel::apps
@@ -17,14 +14,9 @@ namespace kessel::apps
                    const ThreeDCheckpoint &checkpoint,
                    const unsigned int      keep)
   {
-    std::ostringstream data;
-    {
-      boost::archive::binary_oarchive archive(data);
-      archive << checkpoint;
-    }
     return base::write_checkpoint_file(directory,
                                        checkpoint.solver.step,
-                                       data.str(),
+                                       base::serialise(checkpoint),
                                        keep);
   }
 
@@ -40,9 +32,7 @@ namespace kessel::apps
     file = base::read_latest_checkpoint_file(
       directory,
       [&](const std::string &serialised) {
-        std::istringstream              in(serialised);
-        boost::archive::binary_iarchive archive(in);
-        archive >> checkpoint;
+        base::deserialise(serialised, checkpoint);
         data = serialised;
       },
       log);
@@ -104,11 +94,7 @@ namespace kessel::apps
     });
     data = dealii::Utilities::MPI::broadcast(comm, data, 0);
     if (dealii::Utilities::MPI::this_mpi_process(comm) != 0)
-      {
-        std::istringstream              in(data);
-        boost::archive::binary_iarchive archive(in);
-        archive >> checkpoint;
-      }
+      base::deserialise(data, checkpoint);
     simulation.solver->load_state(checkpoint.solver);
     const auto &faces = simulation.mesh.serial.faces;
     for (const auto &[id, model] : simulation.outlets)

@@ -9,8 +9,6 @@
 #include <kessel/periodicity/monitor.h>
 #include <kessel/periodicity/report.h>
 
-#include <boost/archive/binary_iarchive.hpp>
-#include <boost/archive/binary_oarchive.hpp>
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
@@ -201,9 +199,7 @@ namespace kessel::oned
         const std::string file = base::read_latest_checkpoint_file(
           options.output_directory,
           [&](const std::string &data) {
-            std::istringstream              in(data);
-            boost::archive::binary_iarchive archive(in);
-            archive >> c;
+            base::deserialise(data, c);
             AssertThrow(c.y.size() == state.y.size() &&
                           c.outlets.size() == system.outlets().size(),
                         dealii::ExcMessage("a checkpoint of another model"));
@@ -263,14 +259,9 @@ namespace kessel::oned
           o.model->save(out);
           c.outlets.push_back(out.str());
         }
-      std::ostringstream data;
-      {
-        boost::archive::binary_oarchive archive(data);
-        archive << c;
-      }
       base::write_checkpoint_file(options.output_directory,
                                   step,
-                                  data.str(),
+                                  base::serialise(c),
                                   2);
     };
     const std::string history = options.output_directory + "/outlets.csv";

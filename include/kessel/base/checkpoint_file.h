@@ -1,8 +1,12 @@
 #ifndef KESSEL_BASE_CHECKPOINT_FILE_H
 #define KESSEL_BASE_CHECKPOINT_FILE_H
 
+#include <boost/archive/binary_iarchive.hpp>
+#include <boost/archive/binary_oarchive.hpp>
+
 #include <functional>
 #include <ostream>
+#include <sstream>
 #include <string>
 
 namespace kessel::base
@@ -30,6 +34,30 @@ namespace kessel::base
     const std::string                              &directory,
     const std::function<void(const std::string &)> &load,
     std::ostream                                   &log);
+
+  /// The bytes of @p object in a boost binary archive (what a checkpoint
+  /// file holds).
+  template <class T>
+  std::string
+  serialise(const T &object)
+  {
+    std::ostringstream data;
+    {
+      boost::archive::binary_oarchive archive(data);
+      archive << object;
+    }
+    return data.str();
+  }
+
+  /// Reads @p object back from the bytes serialise() made.
+  template <class T>
+  void
+  deserialise(const std::string &data, T &object)
+  {
+    std::istringstream              in(data);
+    boost::archive::binary_iarchive archive(in);
+    archive >> object;
+  }
 } // namespace kessel::base
 
 #endif
