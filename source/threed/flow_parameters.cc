@@ -76,11 +76,13 @@ namespace kessel::threed
                       "when an iteration reduces the residual less than "
                       "tenfold; each iteration is cheaper).");
     prm.declare_entry("Increment tolerance",
-                      "1e-6",
+                      "0",
                       dealii::Patterns::Double(0.),
                       "... and the last Newton update of velocity and "
                       "pressure is this fraction of the solution "
-                      "(dimensionless).");
+                      "(dimensionless; 0: the Relative residual tolerance, "
+                      "so that a looser residual tolerance is not undone "
+                      "by a strict increment).");
     prm.leave_subsection();
     LinearSolverParameters::declare_parameters(prm);
   }
@@ -106,8 +108,12 @@ namespace kessel::threed
     residual_tolerance    = prm.get_double("Relative residual tolerance");
     absolute_tolerance    = prm.get_double("Absolute residual tolerance");
     increment_tolerance   = prm.get_double("Increment tolerance");
-    reuse_tangent         = prm.get("Tangent") == "once per step";
+    if (increment_tolerance == 0.)
+      increment_tolerance = residual_tolerance;
+    reuse_tangent = prm.get("Tangent") == "once per step";
     prm.leave_subsection();
     linear.parse_parameters(prm);
+    if (linear.tolerance == 0.)
+      linear.tolerance = residual_tolerance;
   }
 } // namespace kessel::threed

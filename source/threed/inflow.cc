@@ -213,11 +213,11 @@ namespace kessel::threed
     std::vector<Triangle> triangles;
     for (const auto &f : faces)
       if (nv == 3)
-        triangles.push_back({f[0], f[1], f[2]});
+        triangles.push_back({{f[0], f[1], f[2]}});
       else
         {
-          triangles.push_back({f[0], f[1], f[3]});
-          triangles.push_back({f[0], f[3], f[2]});
+          triangles.push_back({{f[0], f[1], f[3]}});
+          triangles.push_back({{f[0], f[3], f[2]}});
         }
     const auto normal_of = [&](const Triangle &t) {
       return dealii::cross_product_3d(vertices[t[1]] - vertices[t[0]],

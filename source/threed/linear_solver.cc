@@ -16,10 +16,13 @@ namespace kessel::threed
   {
     prm.enter_subsection("Linear solver");
     prm.declare_entry("Tolerance",
-                      "1e-6",
+                      "0",
                       dealii::Patterns::Double(0., 1.),
                       "FGMRES stops when the residual is this fraction of "
-                      "the right-hand side (dimensionless).");
+                      "the right-hand side (dimensionless; 0: the Newton "
+                      "iteration's Relative residual tolerance, since a "
+                      "linear solve more accurate than the Newton step "
+                      "needs buys nothing).");
     prm.declare_entry("Maximum iterations",
                       "500",
                       dealii::Patterns::Integer(1),
@@ -147,6 +150,30 @@ namespace kessel::threed
 
 
 
+  namespace
+  {
+    /// The local part of x . y (no reduction).
+    double
+    local_dot(const Vector &x, const Vector &y)
+    {
+      const double *a = x.begin(), *b = y.begin();
+      double        s = 0.;
+      for (unsigned int i = 0; i < x.locally_owned_size(); ++i)
+        s += a[i] * b[i];
+      return s;
+    }
+
+    /// A pressure vector of the matrix's layout.
+    Vector
+    schur_amg_layout(const BlockMatrix &matrix)
+    {
+      return Vector(matrix.block(1, 1).locally_owned_range_indices(),
+                    matrix.get_mpi_communicator());
+    }
+  } // namespace
+
+
+
   BlockPreconditioner::BlockPreconditioner()  = default;
   BlockPreconditioner::~BlockPreconditioner() = default;
 
@@ -213,6 +240,36 @@ namespace kessel::threed
         for (unsigned int i = 0; i < k; ++i)
           vtz(i, j) = column[i];
       }
+    // The outlets in the Schur complement: with Â = diag(A) the SIMPLE
+    // complement of A + V S V^T is S_s + U M L^T (Woodbury), U = D Â^{-1} V,
+    // L = G^T Â^{-1} V, M = (I + S V^T Â^{-1} V)^{-1} S: a rank-k term that
+    // the AMG of S_s does not see and that grows with the resistances.
+    const Vector pressure_layout = schur_amg_layout(matrix);
+    schur_u.assign(k, pressure_layout);
+    schur_l.assign(k, pressure_layout);
+    schur_t.assign(k, pressure_layout);
+    vdv.reinit(k, k);
+    ltt.reinit(k, k);
+    {
+      const auto &a = matrix.block(0, 0);
+      Vector      zd(tmp);
+      for (unsigned int j = 0; j < k; ++j)
+        {
+          zd = coupling_vectors.vector(j);
+          for (const auto i : zd.locally_owned_elements())
+            zd(i) /= a.diag_element(i);
+          zd.compress(dealii::VectorOperation::insert);
+          matrix.block(1, 0).vmult(schur_u[j], zd);
+          matrix.block(0, 1).Tvmult(schur_l[j], zd);
+          schur_amg.vmult(schur_t[j], schur_u[j]);
+          const std::vector<double> column = coupling_vectors.dot(zd);
+          for (unsigned int i = 0; i < k; ++i)
+            vdv(i, j) = column[i];
+        }
+      for (unsigned int i = 0; i < k; ++i)
+        for (unsigned int j = 0; j < k; ++j)
+          ltt(i, j) = schur_l[i] * schur_t[j];
+    }
     set_scales(std::vector<double>(k, 0.));
   }
 
@@ -235,6 +292,23 @@ namespace kessel::threed
     for (unsigned int i = 0; i < k; ++i)
       for (unsigned int j = 0; j < k; ++j)
         woodbury(i, j) = m(i, j) * scales[j];
+    // The Schur complement's term: M = (I + S V^T Â^{-1} V)^{-1} S, then
+    // (S_s + U M L^T)^{-1} = S_s^{-1} - T (I + M L^T T)^{-1} M L^T S_s^{-1},
+    // T = S_s^{-1} U.
+    dealii::FullMatrix<double> ms(k, k), n(k, k);
+    for (unsigned int i = 0; i < k; ++i)
+      for (unsigned int j = 0; j < k; ++j)
+        m(i, j) = (i == j ? 1. : 0.) + scales[i] * vdv(i, j);
+    m.gauss_jordan();
+    for (unsigned int i = 0; i < k; ++i)
+      for (unsigned int j = 0; j < k; ++j)
+        ms(i, j) = m(i, j) * scales[j];
+    ms.mmult(n, ltt);
+    for (unsigned int i = 0; i < k; ++i)
+      n(i, i) += 1.;
+    n.gauss_jordan();
+    schur_woodbury.reinit(k, k);
+    n.mmult(schur_woodbury, ms);
   }
 
 
@@ -251,6 +325,27 @@ namespace kessel::threed
   BlockPreconditioner::vmult(BlockVector &dst, const BlockVector &src) const
   {
     schur_amg.vmult(dst.block(1), src.block(1));
+    const unsigned int n_outlets = schur_t.size();
+    if (n_outlets > 0)
+      {
+        std::vector<double> c(n_outlets), local(n_outlets, 0.);
+        for (unsigned int i = 0; i < n_outlets; ++i)
+          local[i] = local_dot(schur_l[i], dst.block(1));
+        MPI_Allreduce(local.data(),
+                      c.data(),
+                      n_outlets,
+                      MPI_DOUBLE,
+                      MPI_SUM,
+                      dst.block(1).get_mpi_communicator());
+        for (unsigned int i = 0; i < n_outlets; ++i)
+          {
+            double d = 0.;
+            for (unsigned int j = 0; j < n_outlets; ++j)
+              d += schur_woodbury(i, j) * c[j];
+            if (d != 0.)
+              dst.block(1).add(-d, schur_t[i]);
+          }
+      }
     matrix->block(0, 1).vmult(tmp, dst.block(1));
     tmp.sadd(-1., 1., src.block(0));
     velocity_amg.vmult(dst.block(0), tmp);

@@ -202,6 +202,49 @@ namespace kessel::threed
     d->evaluation.reinit(d->owned, d->relevant, d->comm);
     d->rate.reinit(d->owned, d->relevant, d->comm);
     d->current.reinit(d->owned, d->relevant, d->comm);
+    {
+      // Where each owned cell's dofs sit in the ghosted vectors' local
+      // data (deal.II lays them out in the order of the relevant set).
+      const unsigned int                           n = d->fe->n_dofs_per_cell();
+      std::vector<dealii::types::global_dof_index> cell_dofs(n);
+      d->cell_dof_block.clear();
+      d->cell_dof_position.clear();
+      for (const auto &cell : d->dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(cell_dofs);
+            for (const auto g : cell_dofs)
+              {
+                const unsigned int b     = g < per_block[0] ? 0 : 1;
+                const auto         local = g - (b == 0 ? 0 : per_block[0]);
+                d->cell_dof_block.push_back(b);
+                d->cell_dof_position.push_back(
+                  d->relevant[b].index_within_set(local));
+              }
+          }
+      // The layout checked once: a ghosted vector holding its own indices.
+      BlockVector indices(d->owned, d->comm);
+      for (unsigned int b = 0; b < 2; ++b)
+        for (const auto i : d->owned[b])
+          indices.block(b)(i) = i;
+      indices.compress(dealii::VectorOperation::insert);
+      d->current           = indices;
+      std::size_t position = 0;
+      for (const auto &cell : d->dof.active_cell_iterators())
+        if (cell->is_locally_owned())
+          {
+            cell->get_dof_indices(cell_dofs);
+            for (unsigned int i = 0; i < n; ++i, ++position)
+              {
+                const unsigned int b = d->cell_dof_block[position];
+                const double *data   = d->current.block(b).trilinos_vector()[0];
+                AssertThrow(data[d->cell_dof_position[position]] ==
+                              cell_dofs[i] - (b == 0 ? 0 : per_block[0]),
+                            dealii::ExcInternalError());
+              }
+          }
+      d->current = 0.;
+    }
 
     // Cap weights: int N n (velocity rows), int N (pressure rows).
     dealii::FEFaceValues<3>              face_values(*d->mapping,
@@ -359,15 +402,28 @@ namespace kessel::threed
     if (with_matrix)
       d->jacobian = 0.;
     d->rhs = 0.;
+    // The states' ghosted local data, read through the cell dofs'
+    // positions (an element access of a Trilinos vector is a map lookup).
+    const auto data = [](const BlockVector &v, const unsigned int b) {
+      return static_cast<const double *>(v.block(b).trilinos_vector()[0]);
+    };
+    const double *evaluation[2] = {data(d->evaluation, 0),
+                                   data(d->evaluation, 1)};
+    const double *current[2]    = {data(d->current, 0), data(d->current, 1)};
+    const double *rate[2]       = {data(d->rate, 0), data(d->rate, 1)};
+    std::size_t   position      = 0;
     for (const auto &cell : d->dof.active_cell_iterators())
       if (cell->is_locally_owned())
         {
           fe_values.reinit(cell);
-          // Local values of the three states, read once (each access of
-          // a Trilinos vector is a map lookup).
-          cell->get_dof_values(d->evaluation, local_evaluation);
-          cell->get_dof_values(d->current, local_current);
-          cell->get_dof_values(d->rate, local_rate);
+          for (unsigned int i = 0; i < n; ++i, ++position)
+            {
+              const unsigned int b = d->cell_dof_block[position];
+              const unsigned int k = d->cell_dof_position[position];
+              local_evaluation(i)  = evaluation[b][k];
+              local_current(i)     = current[b][k];
+              local_rate(i)        = rate[b][k];
+            }
           cell_matrix = 0.;
           cell_rhs    = 0.;
           assemble_cell(fe_values,

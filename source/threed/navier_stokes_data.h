@@ -83,6 +83,11 @@ namespace kessel::threed
     unsigned int                                step           = 0;
     double                                      largest_inflow = 0.;
     std::vector<std::pair<double, std::string>> pvd_records;
+    /// Per locally owned cell (in iteration order) and cell dof: its block
+    /// and its position in that block's ghosted Trilinos data, so that
+    /// assembly reads the states without a map lookup per entry.
+    std::vector<unsigned char> cell_dof_block;
+    std::vector<unsigned int>  cell_dof_position;
     /// Point evaluation (built on first use).
     mutable std::unique_ptr<PointValues> point_values;
     unsigned int                         output_count = 0;

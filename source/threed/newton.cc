@@ -57,6 +57,20 @@ namespace kessel::threed
         coupling_vectors.push_back(cap.coupling);
     const CouplingVectors couplings(coupling_vectors);
     double momentum0 = 0., continuity0 = 0., previous_relative_residual = 1.;
+    // The continuity rows scaled so that both blocks weigh alike in the
+    // Krylov solver's norm (their residuals differ by orders of magnitude,
+    // dyn against cm^3/s, and with large outlet pressures an unscaled
+    // solve reduces the momentum residual alone and leaves continuity to
+    // extra Newton iterations). The solution is unchanged.
+    double     continuity_scale = 1.;
+    const auto scale_continuity = [&](const bool with_matrix) {
+      d->rhs.block(1) *= continuity_scale;
+      if (with_matrix)
+        {
+          d->jacobian.block(1, 0) *= continuity_scale;
+          d->jacobian.block(1, 1) *= continuity_scale;
+        }
+    };
     for (unsigned int it = 0;; ++it)
       {
         // u_t at n+1 from the generalised-alpha update, then the
@@ -93,6 +107,8 @@ namespace kessel::threed
           {
             momentum0   = report.momentum_residual;
             continuity0 = report.continuity_residual;
+            if (momentum0 > 0. && continuity0 > 0.)
+              continuity_scale = momentum0 / continuity0;
           }
         report.relative_residual =
           std::max(safe_ratio(report.momentum_residual, momentum0),
@@ -126,12 +142,15 @@ namespace kessel::threed
           }
         // Modified Newton: a fresh tangent when the last iteration reduced
         // the residual less than tenfold.
+        bool assembled_matrix = fresh_tangent;
         if (!fresh_tangent &&
             report.relative_residual > 0.1 * previous_relative_residual)
           {
             assemble_system(true);
-            fresh_tangent = true;
+            fresh_tangent    = true;
+            assembled_matrix = true;
           }
+        scale_continuity(assembled_matrix);
         previous_relative_residual = report.relative_residual;
 
         {

@@ -9,7 +9,9 @@
 // Newton step within twice those of x 1. (A
 // rank-one term costs GMRES at most one iteration in exact arithmetic, so
 // even a preconditioner blind to it passes the second check: 8.8, 9.6, 9.9
-// iterations measured without the correction, against 7.8, 8.7, 9.0.)
+// iterations measured without the correction, against 7.8, 8.7, 9.0 with
+// it; with the outlet's term in the Schur complement as well and the
+// continuity rows scaled, 7.0 at every factor.)
 
 #include "threed_test.h"
 

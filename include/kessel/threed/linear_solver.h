@@ -130,8 +130,12 @@ namespace kessel::threed
     std::vector<Vector>                       z;
     dealii::FullMatrix<double>                vtz;
     dealii::FullMatrix<double>                woodbury;
-    std::vector<double>                       scales;
-    mutable Vector                            tmp;
+    /// The outlets' rank-k term of the Schur complement: U, L, T =
+    /// S_s^{-1} U, V^T diag(A)^{-1} V, L^T T and the k x k Woodbury factor.
+    std::vector<Vector>        schur_u, schur_l, schur_t;
+    dealii::FullMatrix<double> vdv, ltt, schur_woodbury;
+    std::vector<double>        scales;
+    mutable Vector             tmp;
   };
 
   /// Solves J x = b by FGMRES; returns the iterations (throws on failure).
