@@ -67,8 +67,8 @@ namespace kessel::apps
        "tetrahedral mesh (gmsh) of a faced surface or a built-in model",
        {"kessel mesh SURFACE.vtp|cylinder|bifurcation|aorta|tree --output "
         "DIR [--face-names FILE.mdl] [--length-unit cm|mm|m] [--edge-size "
-        "H] [--cap-size-factor F] [--parameters FILE.prm] [--format "
-        "kessel|mesh-complete]"},
+        "H] [--cap-size-factor F] [--remesh] [--parameters FILE.prm] "
+        "[--format kessel|mesh-complete]"},
        "Writes DIR/mesh.vtu, DIR/mesh-surfaces/<face>.vtp and "
        "mesh_summary.json (built-in models also centerline.vtp); with "
        "--format mesh-complete, SimVascular's mesh-complete folder "
@@ -81,6 +81,10 @@ namespace kessel::apps
          "unit of the surface file: cm, mm or m (converted to cm)"},
         {"--edge-size", "H", "target edge length in cm"},
         {"--cap-size-factor", "F", "edge length near the caps / H"},
+        {"--remesh",
+         "",
+         "remesh the surface at H instead of keeping its triangles (no "
+         "slivers from short edges)"},
         {"--parameters",
          "FILE.prm",
          "Built-in model and Meshing parameters from a file"},

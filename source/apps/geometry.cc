@@ -92,6 +92,8 @@ namespace kessel::apps
     meshing.edge_size = a.number("--edge-size", meshing.edge_size);
     meshing.cap_size_factor =
       a.number("--cap-size-factor", meshing.cap_size_factor);
+    if (a.has("--remesh"))
+      meshing.remesh_surface = true;
     const std::string output = a.options.at("--output");
 
     network::VolumeMesh mesh;

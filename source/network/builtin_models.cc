@@ -605,8 +605,11 @@ namespace kessel::network
       {
         throw_gmsh_error("build the " + geometry.model);
       }
+    // A built-in model has exact geometry: nothing to remesh.
+    MeshingOptions exact = options;
+    exact.remesh_surface = false;
     VolumeMesh mesh =
-      mesh_current_gmsh_model(options, caps, "the built-in " + geometry.model);
+      mesh_current_gmsh_model(exact, caps, "the built-in " + geometry.model);
     mesh.faces = geometry.faces();
     return mesh;
   }

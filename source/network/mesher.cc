@@ -2,10 +2,13 @@
 
 #include <kessel/network/gmsh_session.h>
 #include <kessel/network/mesher.h>
+#include <kessel/network/surface_cleanup.h>
 
 #include <gmsh.h>
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 
 namespace kessel::network
@@ -36,6 +39,16 @@ namespace kessel::network
                       "true",
                       dealii::Patterns::Bool(),
                       "Improve the tetrahedra with gmsh's optimiser.");
+    prm.declare_entry("Remesh surface",
+                      "false",
+                      dealii::Patterns::Bool(),
+                      "Remesh a given surface at the Edge size [cm] instead "
+                      "of keeping its triangles: edges shorter than a tenth "
+                      "of it are collapsed and every face is meshed again "
+                      "on the surface (faces and names kept, the geometry "
+                      "moves by less than a tenth of an edge). Segmented "
+                      "surfaces carry edges of 1e-3 cm and less that make "
+                      "sliver tetrahedra (quality < 0.01) when kept.");
     prm.leave_subsection();
   }
 
@@ -48,6 +61,7 @@ namespace kessel::network
     edge_size           = prm.get_double("Edge size");
     cap_size_factor     = prm.get_double("Cap size factor");
     optimize            = prm.get_bool("Optimize");
+    remesh_surface      = prm.get_bool("Remesh surface");
     elements_per_circle = prm.get_integer("Elements per circle");
     prm.leave_subsection();
   }
@@ -70,8 +84,15 @@ namespace kessel::network
       // Curved walls and circular cap rims: at least this many edges per
       // full turn (the area of a circle with n edges is too small by about
       // (2 pi / n)^2 / 6, 0.3 % for n = 48).
+      // (Not on remeshed patches: there it follows the facets' noise.)
       gmsh::option::setNumber("Mesh.MeshSizeFromCurvature",
-                              options.elements_per_circle);
+                              options.remesh_surface ?
+                                0 :
+                                options.elements_per_circle);
+      if (options.remesh_surface)
+        // MeshAdapt: the default (Frontal-Delaunay) leaves poor triangles
+        // on the parametrised patches (quality 0.05 against 0.12).
+        gmsh::option::setNumber("Mesh.Algorithm", 1);
       if (options.cap_size_factor < 1. && !caps.empty())
         {
           // Size hc on the caps, growing to h over a distance of 4 h.
@@ -102,13 +123,29 @@ namespace kessel::network
     try
       {
         set_sizes(options, cap_surfaces);
+        // A failed remesh aborts the process unless gmsh is told not to;
+        // then generate() returns and the missing tetrahedra say it.
+        if (options.remesh_surface)
+          gmsh::option::setNumber("General.AbortOnError", 0);
         gmsh::model::mesh::generate(3);
       }
     catch (...)
       {
         throw_gmsh_error("mesh " + source);
       }
-    VolumeMesh mesh = extract_gmsh_mesh(source);
+    VolumeMesh mesh;
+    try
+      {
+        mesh = extract_gmsh_mesh(source);
+      }
+    catch (const dealii::ExceptionBase &)
+      {
+        if (!options.remesh_surface)
+          throw;
+        throw_gmsh_error("remesh " + source +
+                         " (try another Edge size, or Remesh surface = "
+                         "false)");
+      }
     check_mesh(mesh, "the mesh of " + source);
     return mesh;
   }
@@ -116,25 +153,29 @@ namespace kessel::network
 
 
   VolumeMesh
-  mesh_surface(const Surface &surface, const MeshingOptions &options)
+  mesh_surface(const Surface &given, const MeshingOptions &options)
   {
-    AssertThrow(surface.enclosed_volume() > 0.,
+    AssertThrow(given.enclosed_volume() > 0.,
                 dealii::ExcMessage(
                   "The surface encloses a non-positive volume: is it closed "
                   "and are its triangles oriented outwards?"));
+    AssertThrow(!options.remesh_surface || options.edge_size > 0.,
+                dealii::ExcMessage("Meshing/Remesh surface needs a positive "
+                                   "Edge size [cm], the size to remesh at."));
+    const Surface surface =
+      options.remesh_surface ?
+        collapse_short_edges(given, 0.1 * options.edge_size) :
+        given;
     GmshSession session("surface");
-    // gmsh tags start at 1; face id f becomes surface tag f + 1.
+    // gmsh tags start at 1; face id f becomes surface tag f + 1, triangle
+    // t element tag t + 1.
     std::set<unsigned int> ids(surface.face_id.begin(), surface.face_id.end());
     std::vector<int>       surfaces, caps;
+    std::map<unsigned int, std::vector<int>> entities_of_face;
     try
       {
         for (const unsigned int id : ids)
-          {
-            gmsh::model::addDiscreteEntity(2, id + 1);
-            surfaces.push_back(id + 1);
-            if (surface.faces.at(id).type == FaceType::cap)
-              caps.push_back(id + 1);
-          }
+          gmsh::model::addDiscreteEntity(2, id + 1);
         // Every node to the first face using it (gmsh node tags 1-based).
         std::vector<int> owner(surface.points.size(), -1);
         for (std::size_t t = 0; t < surface.triangles.size(); ++t)
@@ -172,15 +213,43 @@ namespace kessel::network
         // Boundary curves between the faces, so that the faces form a
         // closed shell that bounds a volume.
         gmsh::model::mesh::createTopology(false);
+        if (options.remesh_surface)
+          {
+            // Patches gmsh can parametrise (a wall with holes is not one),
+            // split by angle but never across the face rims just made;
+            // then their parametrisations, on which generate() remeshes.
+            gmsh::model::mesh::classifySurfaces(40. * M_PI / 180.,
+                                                true,
+                                                true,
+                                                M_PI);
+            gmsh::model::mesh::createGeometry();
+          }
+        // Each gmsh surface belongs to the face of its triangles (their
+        // element tags survive the classification).
+        gmsh::vectorpair entities;
+        gmsh::model::getEntities(entities, 2);
+        for (const auto &[dim, tag] : entities)
+          {
+            std::vector<std::size_t> element_tags, element_nodes;
+            gmsh::model::mesh::getElementsByType(2,
+                                                 element_tags,
+                                                 element_nodes,
+                                                 tag);
+            if (element_tags.empty())
+              continue;
+            const unsigned int id = surface.face_id.at(element_tags[0] - 1);
+            entities_of_face[id].push_back(tag);
+            surfaces.push_back(tag);
+            if (surface.faces.at(id).type == FaceType::cap)
+              caps.push_back(tag);
+          }
         const int loop   = gmsh::model::geo::addSurfaceLoop(surfaces);
         const int volume = gmsh::model::geo::addVolume({loop});
         gmsh::model::geo::synchronize();
         // Physical tags start at 1 too: face id f is physical group f + 1.
-        for (const unsigned int id : ids)
+        for (const auto &[id, tags] : entities_of_face)
           {
-            gmsh::model::addPhysicalGroup(2,
-                                          {static_cast<int>(id + 1)},
-                                          id + 1);
+            gmsh::model::addPhysicalGroup(2, tags, id + 1);
             gmsh::model::setPhysicalName(2, id + 1, surface.faces.at(id).name);
           }
         gmsh::model::addPhysicalGroup(3, {volume}, 1);

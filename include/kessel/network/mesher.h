@@ -22,6 +22,11 @@ namespace kessel::network
     unsigned int elements_per_circle = 48;
     /// gmsh optimisation passes of the tetrahedra.
     bool optimize = true;
+    /// A given surface remeshed at the edge size instead of kept: its
+    /// short edges collapsed, each face split by gmsh into patches it can
+    /// parametrise (never across a face rim) and meshed again (MeshAdapt),
+    /// so that the slivers a segmented surface's short edges cause are gone.
+    bool remesh_surface = false;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
