@@ -218,6 +218,8 @@ namespace kessel::network
             // Patches gmsh can parametrise (a wall with holes is not one),
             // split by angle but never across the face rims just made;
             // then their parametrisations, on which generate() remeshes.
+            // (gmsh must not abort the process if this fails either.)
+            gmsh::option::setNumber("General.AbortOnError", 0);
             gmsh::model::mesh::classifySurfaces(40. * M_PI / 180.,
                                                 true,
                                                 true,
