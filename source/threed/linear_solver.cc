@@ -163,6 +163,24 @@ namespace kessel::threed
       return s;
     }
 
+    /// (I + S X)^{-1} S for S = diag(@p scales): the k x k core of a
+    /// Woodbury correction of a rank-k term V S V^T, X = V^T B^{-1} V.
+    dealii::FullMatrix<double>
+    woodbury_core(const std::vector<double>        &scales,
+                  const dealii::FullMatrix<double> &x)
+    {
+      const unsigned int         k = scales.size();
+      dealii::FullMatrix<double> m(k, k), core(k, k);
+      for (unsigned int i = 0; i < k; ++i)
+        for (unsigned int j = 0; j < k; ++j)
+          m(i, j) = (i == j ? 1. : 0.) + scales[i] * x(i, j);
+      m.gauss_jordan();
+      for (unsigned int i = 0; i < k; ++i)
+        for (unsigned int j = 0; j < k; ++j)
+          core(i, j) = m(i, j) * scales[j];
+      return core;
+    }
+
     /// A pressure vector of the matrix's layout.
     Vector
     schur_amg_layout(const BlockMatrix &matrix)
@@ -284,25 +302,12 @@ namespace kessel::threed
     if (k == 0)
       return;
     // (I + S V^T Z)^{-1} S
-    dealii::FullMatrix<double> m(k, k);
-    for (unsigned int i = 0; i < k; ++i)
-      for (unsigned int j = 0; j < k; ++j)
-        m(i, j) = (i == j ? 1. : 0.) + scales[i] * vtz(i, j);
-    m.gauss_jordan();
-    for (unsigned int i = 0; i < k; ++i)
-      for (unsigned int j = 0; j < k; ++j)
-        woodbury(i, j) = m(i, j) * scales[j];
+    woodbury = woodbury_core(scales, vtz);
     // The Schur complement's term: M = (I + S V^T Â^{-1} V)^{-1} S, then
     // (S_s + U M L^T)^{-1} = S_s^{-1} - T (I + M L^T T)^{-1} M L^T S_s^{-1},
     // T = S_s^{-1} U.
-    dealii::FullMatrix<double> ms(k, k), n(k, k);
-    for (unsigned int i = 0; i < k; ++i)
-      for (unsigned int j = 0; j < k; ++j)
-        m(i, j) = (i == j ? 1. : 0.) + scales[i] * vdv(i, j);
-    m.gauss_jordan();
-    for (unsigned int i = 0; i < k; ++i)
-      for (unsigned int j = 0; j < k; ++j)
-        ms(i, j) = m(i, j) * scales[j];
+    const dealii::FullMatrix<double> ms = woodbury_core(scales, vdv);
+    dealii::FullMatrix<double>       n(k, k);
     ms.mmult(n, ltt);
     for (unsigned int i = 0; i < k; ++i)
       n(i, i) += 1.;
