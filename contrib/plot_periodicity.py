@@ -7,7 +7,8 @@ Reads DIR/periodicity.csv and DIR/periodic_pressure.csv and writes
 - DIR/periodicity_errors.png: asymptotic and cyclic pressure errors per cycle
   and outlet on a log axis, with the tolerance (as in Pfaller et al. 2021);
 - DIR/periodic_pressure.png: the last cycle's outlet pressures against the
-  periodic pressure of each outlet's RCR driven by that cycle's flow.
+  periodic pressure of each outlet's 0D model driven by that cycle's flow
+  (none for coronary outlets).
 Pressures are converted from dyn/cm^2 to mmHg for the axes.
 """
 import csv
@@ -27,6 +28,11 @@ def read(path):
         return list(csv.DictReader(f))
 
 
+def num(text):
+    """A CSV number; NaN for an empty cell (a quantity not computed)."""
+    return float(text) if text else float("nan")
+
+
 def main(directory):
     rows = read(os.path.join(directory, "periodicity.csv"))
     outlets = sorted({r["outlet"] for r in rows})
@@ -36,7 +42,7 @@ def main(directory):
         mine = [r for r in rows if r["outlet"] == name]
         cycles = [int(r["cycle"]) for r in mine]
         colour = "C%d" % (i % 10)
-        ax.semilogy(cycles, [float(r["asymptotic_error"]) for r in mine],
+        ax.semilogy(cycles, [num(r["asymptotic_error"]) for r in mine],
                     "-o", color=colour, ms=3, label=name + " asymptotic")
         cyc = [(int(r["cycle"]), float(r["cyclic_error"]))
                for r in mine if r["cyclic_error"]]
@@ -56,12 +62,13 @@ def main(directory):
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for i, name in enumerate(outlets):
         colour = "C%d" % (i % 10)
-        ax.plot(t, [float(r["p_" + name]) / DYN_PER_MMHG for r in pressure],
+        ax.plot(t, [num(r["p_" + name]) / DYN_PER_MMHG for r in pressure],
                 "-", color=colour, label=name)
-        ax.plot(t, [float(r["p_%s_periodic" % name]) / DYN_PER_MMHG
+        # Coronary outlets have no pointwise periodic state (empty cells).
+        ax.plot(t, [num(r["p_%s_periodic" % name]) / DYN_PER_MMHG
                     for r in pressure], ":", color=colour)
     ax.set_xlabel("time [s]")
-    ax.set_ylabel("pressure [mmHg] (dotted: periodic RCR state)")
+    ax.set_ylabel("pressure [mmHg] (dotted: periodic state)")
     ax.grid(True, alpha=0.3)
     if len(outlets) <= 10:
         ax.legend(fontsize=7)

@@ -16,6 +16,7 @@ cd "$here/contrib/verification"
 echo "# machine: $(uname -n), $(nproc) cores, $(uname -sr); kessel $("$KESSEL" --version)"
 echo "## 0D"; $py zerod.py
 echo "## Periodicity"; $py periodicity.py
+echo "## VMR cohort"; $py cohort.py
 echo "## 1D"; $py oned.py
 echo "## 3D"; $py threed.py "$build"
 if [ "${SKIP_PIPELINES:-0}" != 1 ]; then

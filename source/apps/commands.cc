@@ -52,16 +52,27 @@ namespace kessel::apps
       {"periodicity",
        "periodicity of outlet histories from any code",
        {"kessel periodicity RESULTS.csv BC.json [--tolerance TOL] "
-        "[--output DIR] [--plot] [--start T0]"},
-       "Cycle means, cyclic and asymptotic errors of every RCR outlet "
-       "against its exact limit cycle, time constants and the cycles still "
-       "needed; periodicity.csv in DIR (and plots with --plot). RESULTS.csv "
-       "has time, Q_<cap>, p_<cap>; BC.json is Kessel's outlet_bcs.json "
-       "layout or an svZeroDSolver input.",
+        "[--output DIR] [--plot] [--start T0] [--flow-sign out|in|auto]",
+        "kessel periodicity --cohort DIR [--tolerance TOL] [--output DIR] "
+        "[--plot]"},
+       "Cycle means, cyclic and asymptotic errors of every outlet (RCR, "
+       "resistance, coronary) against its periodic state driven by the "
+       "outlet's flow (exact cycle means), time constants and the cycles "
+       "still needed; periodicity.csv in DIR (and plots with --plot). "
+       "RESULTS.csv has time, Q_<cap>, p_<cap>; BC.json is Kessel's "
+       "outlet_bcs.json layout (blocks rcr, resistance, coronary) or an "
+       "svZeroDSolver input. With --cohort, every <model>_bc.json and "
+       "<model>_caps.csv of DIR (the layout of data/vmr-cohort): cohort.csv "
+       "(one row per model) and cohort_outlets.csv.",
        {{"--tolerance", "TOL", "periodicity tolerance (fraction, 0.01)"},
+        {"--cohort", "DIR", "analyse every model of a cohort directory"},
         {"--output", "DIR", "where periodicity.csv goes (.)"},
         {"--plot", "", "PNG plots (python3-matplotlib)"},
-        {"--start", "T0", "time of the first cycle start (s)"}},
+        {"--start", "T0", "time of the first cycle start (s)"},
+        {"--flow-sign",
+         "out|in|auto",
+         "outlet flows positive out of or into the model; auto (default): "
+         "out unless the outlets' net mean flow is negative"}},
        &periodicity_command},
       {"mesh",
        "tetrahedral mesh (gmsh) of a faced surface or a built-in model",

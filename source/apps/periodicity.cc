@@ -3,8 +3,7 @@
 #include <kessel/apps/commands.h>
 #include <kessel/apps/periodicity.h>
 #include <kessel/base/atomic_file.h>
-#include <kessel/base/error_context.h>
-#include <kessel/base/table.h>
+#include <kessel/periodicity/cohort.h>
 #include <kessel/periodicity/outlet_models.h>
 #include <kessel/periodicity/report.h>
 
@@ -26,7 +25,50 @@ namespace kessel::apps
 
     const char *usage =
       "usage: kessel periodicity RESULTS.csv BC.json [--tolerance 0.01] "
-      "[--output DIR] [--plot] [--start T0]\n";
+      "[--output DIR] [--plot] [--start T0] [--flow-sign out|in|auto]\n"
+      "       kessel periodicity --cohort DIR [--tolerance 0.01] "
+      "[--output DIR] [--plot]\n";
+  } // namespace
+
+
+
+  namespace
+  {
+    int
+    cohort_command(const Arguments &a, std::ostream &log)
+    {
+      AssertThrow(a.positional.empty(), dealii::ExcMessage(usage));
+      const double      tolerance = a.number("--tolerance", 0.01);
+      const std::string output    = a.get("--output", ".");
+      const auto        cohort =
+        periodicity::analyse_cohort(a.get("--cohort"), tolerance, log);
+      std::filesystem::create_directories(output);
+      {
+        base::AtomicFile file(output + "/cohort.csv");
+        periodicity::write_cohort_csv(cohort, file.stream());
+        file.commit();
+      }
+      {
+        base::AtomicFile file(output + "/cohort_outlets.csv");
+        periodicity::write_cohort_outlets_csv(cohort, file.stream());
+        file.commit();
+      }
+      periodicity::print_cohort_summary(cohort, tolerance, log);
+      log << "wrote cohort.csv and cohort_outlets.csv\n";
+      if (a.has("--plot"))
+        {
+          const std::string script =
+            std::string(KESSEL_SOURCE_DIR) + "/contrib/plot_cohort.py";
+          const std::string command = "/usr/bin/python3 '" + script + "' '" +
+                                      output + "' " + format_number(tolerance);
+          AssertThrow(std::system(command.c_str()) == 0,
+                      dealii::ExcMessage("Plotting failed: " + command +
+                                         " (needs python3-matplotlib)."));
+          log << "wrote cohort_time_constants.png, cohort_errors.png and "
+                 "cohort_cycles.png\n";
+        }
+      return 0;
+    }
   } // namespace
 
 
@@ -35,54 +77,26 @@ namespace kessel::apps
   periodicity_command(const std::vector<std::string> &arguments,
                       std::ostream                   &log)
   {
-    const Arguments a     = parse_arguments(arguments, "periodicity");
-    const auto     &files = a.positional;
+    const Arguments a = parse_arguments(arguments, "periodicity");
+    if (a.has("--cohort"))
+      return cohort_command(a, log);
+    const auto &files = a.positional;
     AssertThrow(files.size() == 2, dealii::ExcMessage(usage));
     const double      tolerance = a.number("--tolerance", 0.01);
     const std::string output    = a.get("--output", ".");
     const bool        plot      = a.has("--plot");
     const double      t_start   = a.number("--start", std::nan(""));
 
-    const auto  models  = periodicity::read_outlet_models(files[1]);
-    const auto  results = base::Table::read(files[0]);
-    const auto &time    = results.column("time");
-    std::vector<periodicity::OutletHistory> outlets;
-    std::string                             missing;
-    for (const auto &[name, rcr] : models.rcr)
-      {
-        if (results.columns.count("Q_" + name) == 0 ||
-            results.columns.count("p_" + name) == 0)
-          {
-            missing += (missing.empty() ? "" : ", ") + name;
-            continue;
-          }
-        outlets.push_back({name,
-                           rcr,
-                           results.column("Q_" + name),
-                           results.column("p_" + name)});
-      }
-    AssertThrow(missing.empty(),
-                dealii::ExcMessage(files[0] +
-                                   " has no Q_<outlet> and "
-                                   "p_<outlet> columns for " +
-                                   missing + " (outlets of " + files[1] +
-                                   ")."));
-    for (const auto &o : outlets)
-      for (std::size_t i = 0; i < time.size(); ++i)
-        AssertThrow(std::isfinite(o.flow[i]) && std::isfinite(o.pressure[i]) &&
-                      std::isfinite(time[i]),
-                    dealii::ExcMessage(files[0] + ": row " +
-                                       std::to_string(i + 2) +
-                                       " has an empty or non-numeric value."));
-
-    // Errors in the history (times, cycles) name the results file.
-    const auto analysis = base::in_context_of(files[0], [&]() {
-      return periodicity::analyse(time,
-                                  outlets,
-                                  models.period,
-                                  tolerance,
-                                  std::isnan(t_start) ? time.front() : t_start);
-    });
+    const std::string sign_name = a.get("--flow-sign", "auto");
+    AssertThrow(sign_name == "auto" || sign_name == "out" || sign_name == "in",
+                dealii::ExcMessage("--flow-sign is out, in or auto, not '" +
+                                   sign_name + "'."));
+    const auto sign = sign_name == "out" ? periodicity::FlowSign::out_of_model :
+                      sign_name == "in"  ? periodicity::FlowSign::into_model :
+                                           periodicity::FlowSign::detect;
+    const auto models   = periodicity::read_outlet_models(files[1]);
+    const auto analysis = periodicity::analyse_files(
+      files[0], models, files[1], tolerance, t_start, sign);
 
     std::filesystem::create_directories(output);
     {

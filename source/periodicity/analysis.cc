@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace kessel::periodicity
 {
@@ -50,7 +51,7 @@ namespace kessel::periodicity
   {
     AssertThrow(!outlets.empty(),
                 dealii::ExcMessage("The periodicity analysis needs at least "
-                                   "one RCR outlet."));
+                                   "one outlet with a 0D model."));
     AssertThrow(tolerance > 0. && tolerance < 1.,
                 dealii::ExcMessage("The tolerance is a fraction in (0, 1)."));
     const CyclePartition partition(times, period, t_start);
@@ -68,7 +69,7 @@ namespace kessel::periodicity
 
     for (const auto &outlet : outlets)
       {
-        outlet.rcr.check(outlet.name);
+        outlet.model.check(outlet.name);
         AssertThrow(outlet.flow.size() == times.size() &&
                       outlet.pressure.size() == times.size(),
                     dealii::ExcMessage("Outlet '" + outlet.name +
@@ -76,10 +77,10 @@ namespace kessel::periodicity
                                        "time are needed."));
         OutletAnalysis result;
         result.name             = outlet.name;
-        result.rcr              = outlet.rcr;
-        const double tau        = outlet.rcr.time_constant();
+        result.model            = outlet.model;
+        const double tau        = outlet.model.time_constant();
         result.tau_over_T       = tau / period;
-        result.alpha            = 1. / std::expm1(period / tau);
+        result.alpha            = tau > 0. ? 1. / std::expm1(period / tau) : 0.;
         result.cycles_from_rest = static_cast<unsigned int>(
           std::ceil(-tau / period * std::log(tolerance)));
 
@@ -90,32 +91,42 @@ namespace kessel::periodicity
             const CycleSamples Q = partition.cycle(n, times, outlet.flow);
             const CycleSamples P = partition.cycle(n, times, outlet.pressure);
             CycleSamples       periodic = Q;
-            periodic.values =
-              outlet.rcr.periodic_capacitor_pressure(Q.times, Q.values);
-            for (std::size_t i = 0; i < periodic.values.size(); ++i)
-              periodic.values[i] +=
-                outlet.rcr.proximal_resistance * Q.values[i];
+            if (outlet.model.has_periodic_pressure())
+              periodic.values =
+                outlet.model.periodic_pressure(Q.times, Q.values);
+            else
+              std::fill(periodic.values.begin(),
+                        periodic.values.end(),
+                        not_available);
 
             CycleMetrics m;
-            m.cycle                  = n;
-            m.mean_flow              = cycle_mean(Q);
-            m.mean_pressure          = cycle_mean(P);
-            m.mean_pressure_periodic = cycle_mean(periodic);
-            const double scale       = m.mean_pressure_periodic;
-            AssertThrow(scale > 0.,
-                        dealii::ExcMessage(
-                          "Outlet '" + outlet.name +
-                          "': the periodic mean pressure is not positive, so "
-                          "relative errors are undefined (is the flow "
-                          "column's sign right? flow out of the model is "
-                          "positive)."));
+            m.cycle         = n;
+            m.mean_flow     = cycle_mean(Q);
+            m.mean_pressure = cycle_mean(P);
+            m.mean_pressure_periodic =
+              outlet.model.periodic_mean_pressure(m.mean_flow);
+            const double scale = m.mean_pressure_periodic;
+            if (!(scale > 0.) && result.not_analysed.empty())
+              {
+                std::ostringstream reason;
+                reason << "its periodic mean pressure, "
+                       << outlet.model.distal_pressure() << " + "
+                       << outlet.model.total_resistance() << " x "
+                       << m.mean_flow << " = " << scale << " dyn/cm^2 in cycle "
+                       << n << ", is not positive (mean flow "
+                       << (m.mean_flow < 0. ? "into" : "out of")
+                       << " the model), so relative errors are undefined";
+                result.not_analysed = reason.str();
+              }
             m.asymptotic_error =
               std::abs(m.mean_pressure_periodic - m.mean_pressure) / scale;
-            m.pointwise_error = 0.;
-            for (std::size_t i = 0; i < P.values.size(); ++i)
-              m.pointwise_error =
-                std::max(m.pointwise_error,
-                         std::abs(periodic.values[i] - P.values[i]) / scale);
+            m.pointwise_error =
+              outlet.model.has_periodic_pressure() ? 0. : not_available;
+            if (outlet.model.has_periodic_pressure())
+              for (std::size_t i = 0; i < P.values.size(); ++i)
+                m.pointwise_error =
+                  std::max(m.pointwise_error,
+                           std::abs(periodic.values[i] - P.values[i]) / scale);
             if (n == 0)
               {
                 m.cyclic_error      = not_available;
@@ -139,11 +150,15 @@ namespace kessel::periodicity
                 m.flow_cyclic_error =
                   range > 0. ? cycle_mean(difference) / range : 0.;
               }
+            // A resistance has no time constant: one more cycle is all that
+            // can change its state.
             m.cycles_to_tolerance =
               m.asymptotic_error <= tolerance ?
                 0 :
-                static_cast<unsigned int>(std::ceil(
-                  tau / period * std::log(m.asymptotic_error / tolerance)));
+                std::max(1u,
+                         static_cast<unsigned int>(std::ceil(
+                           tau / period *
+                           std::log(m.asymptotic_error / tolerance))));
             // The flow criterion needs a previous cycle: a single cycle is
             // never declared periodic, however close its pressure is.
             m.converged = m.asymptotic_error <= tolerance &&
@@ -159,28 +174,51 @@ namespace kessel::periodicity
                 result.last_cycle_periodic_pressure = periodic.values;
               }
           }
+        if (!result.not_analysed.empty())
+          for (auto &m : result.cycles)
+            {
+              m.asymptotic_error = m.cyclic_error = m.pointwise_error =
+                not_available;
+              m.cycles_to_tolerance = 0;
+              m.converged           = false;
+            }
         std::vector<double> errors;
         for (const auto &m : result.cycles)
           errors.push_back(m.asymptotic_error);
         result.observed_tau = fit_time_constant(errors, period);
+        analysis.n_analysed += result.not_analysed.empty() ? 1 : 0;
         analysis.outlets.push_back(result);
       }
+    {
+      std::string reasons;
+      for (const auto &o : analysis.outlets)
+        reasons += "\n  outlet '" + o.name + "': " + o.not_analysed;
+      AssertThrow(analysis.n_analysed > 0,
+                  dealii::ExcMessage(
+                    "No outlet can be analysed (is the flow column's sign "
+                    "right? flow out of the model is positive):" +
+                    reasons));
+    }
 
     double tau_sum = 0.;
     for (const auto &o : analysis.outlets)
-      tau_sum += o.rcr.time_constant();
-    analysis.mean_tau = tau_sum / analysis.outlets.size();
-    analysis.alpha    = 1. / std::expm1(period / analysis.mean_tau);
+      if (o.not_analysed.empty())
+        tau_sum += o.model.time_constant();
+    analysis.mean_tau = tau_sum / analysis.n_analysed;
+    analysis.alpha =
+      analysis.mean_tau > 0. ? 1. / std::expm1(period / analysis.mean_tau) : 0.;
 
     std::vector<double> mean_errors(analysis.n_cycles, 0.);
     for (unsigned int n = 0; n < analysis.n_cycles; ++n)
       {
         bool all = true;
         for (const auto &o : analysis.outlets)
-          {
-            mean_errors[n] += o.cycles[n].asymptotic_error / outlets.size();
-            all = all && o.cycles[n].converged;
-          }
+          if (o.not_analysed.empty())
+            {
+              mean_errors[n] +=
+                o.cycles[n].asymptotic_error / analysis.n_analysed;
+              all = all && o.cycles[n].converged;
+            }
         if (all && analysis.first_converged_cycle < 0)
           analysis.first_converged_cycle = n;
         if (n + 1 == analysis.n_cycles)

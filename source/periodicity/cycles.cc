@@ -69,10 +69,15 @@ namespace kessel::periodicity
     std::size_t first =
       std::lower_bound(times.begin(), times.end(), t_start - 1e-9 * period) -
       times.begin();
+    // A history shorter than one period is one stored cycle (as in the
+    // Vascular Model Repository's results, some of which stop up to two
+    // sampling intervals short of t_0 + T): it is closed periodically.
+    const bool   stored_cycle = times.back() - times.front() < period;
+    const double reach        = stored_cycle ? 2.01 : 1.01;
     for (unsigned int n = 0;; ++n)
       {
         const double end = t_start + (n + 1) * period;
-        if (times.back() < end - 1.01 * max_spacing)
+        if (times.back() < end - reach * max_spacing)
           break;
         std::size_t last = first;
         while (last < times.size() && times[last] < end - 1e-9 * period)

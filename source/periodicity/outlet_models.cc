@@ -1,5 +1,6 @@
 #include <deal.II/base/exceptions.h>
 
+#include <kessel/base/error_context.h>
 #include <kessel/base/text_file.h>
 #include <kessel/lumped/svzerod_reader.h>
 #include <kessel/periodicity/outlet_models.h>
@@ -27,8 +28,8 @@ namespace kessel::periodicity
         models.period    = model->period;
         for (const auto &b : model->boundaries)
           if (b.rcr)
-            models.rcr[b.name] = *b.rcr;
-        AssertThrow(!models.rcr.empty(),
+            models.outlets[b.name] = *b.rcr;
+        AssertThrow(!models.outlets.empty(),
                     dealii::ExcMessage(filename + " has no RCR boundary "
                                                   "condition."));
         return models;
@@ -50,16 +51,39 @@ namespace kessel::periodicity
                                      "' must be a number."));
       return o.at(key).get<double>();
     };
-    AssertThrow(root.is_object() && root.contains("rcr") &&
-                  root.at("rcr").is_object(),
-                dealii::ExcMessage(filename + ": expected {\"period_s\": T, "
-                                              "\"rcr\": {outlet: {Rp, C, Rd, "
-                                              "Po}}} or an svZeroDSolver "
-                                              "input."));
+    auto block = [&](const char *key) {
+      if (!root.is_object() || !root.contains(key))
+        return json::object();
+      AssertThrow(root.at(key).is_object(),
+                  dealii::ExcMessage(filename + ": '" + key +
+                                     "' must map outlet names to their "
+                                     "parameters."));
+      return root.at(key);
+    };
+    const json rcr = block("rcr"), resistance = block("resistance"),
+               coronary = block("coronary");
+    AssertThrow(!rcr.empty() || !resistance.empty() || !coronary.empty(),
+                dealii::ExcMessage(
+                  filename + ": expected {\"period_s\": T, \"rcr\": {outlet: "
+                             "{Rp, C, Rd, Po}}, \"resistance\": {outlet: {R, "
+                             "Po}}, \"coronary\": {outlet: {Ra1, Ra2, Rv1, Ca, "
+                             "Cc, P_v, t, Pim}}} (any of the three) or an "
+                             "svZeroDSolver input."));
     models.period = number(root, "period_s", "the file", true);
     AssertThrow(models.period > 0.,
                 dealii::ExcMessage(filename + ": period_s must be positive."));
-    for (const auto &[name, values] : root.at("rcr").items())
+    for (const char *key : {"geometry", "category"})
+      if (root.contains(key) && root.at(key).is_string())
+        (key[0] == 'g' ? models.geometry : models.category) =
+          root.at(key).get<std::string>();
+    auto add = [&](const std::string &name, const OutletModel &model) {
+      AssertThrow(models.outlets.count(name) == 0,
+                  dealii::ExcMessage(filename + ": outlet '" + name +
+                                     "' has two boundary conditions."));
+      base::in_context_of(filename, [&]() { model.check(name); });
+      models.outlets[name] = model;
+    };
+    for (const auto &[name, values] : rcr.items())
       {
         const std::string     where = "outlet '" + name + "'";
         lumped::RCRParameters p;
@@ -97,10 +121,33 @@ namespace kessel::periodicity
               << " cm^5/dyn, Rd = " << p.distal_resistance << " dyn s/cm^5).";
             AssertThrow(false, dealii::ExcMessage(m.str()));
           }
-        models.rcr[name] = p;
+        add(name, p);
       }
-    AssertThrow(!models.rcr.empty(),
-                dealii::ExcMessage(filename + ": 'rcr' lists no outlet."));
+    for (const auto &[name, values] : resistance.items())
+      {
+        const std::string where = "resistance outlet '" + name + "'";
+        add(name,
+            OutletModel::make_resistance(number(values, "R", where, true),
+                                         number(values, "Po", where, false)));
+      }
+    for (const auto &[name, values] : coronary.items())
+      {
+        const std::string              where = "coronary outlet '" + name + "'";
+        lumped::CoronaryBC::Parameters p;
+        p.Ra  = number(values, "Ra1", where, true);
+        p.Ram = number(values, "Ra2", where, true);
+        p.Rv  = number(values, "Rv1", where, true);
+        p.Ca  = number(values, "Ca", where, true);
+        p.Cim = number(values, "Cc", where, true);
+        p.Pv  = number(values, "P_v", where, false);
+        // The intramyocardial pressure does not enter the periodic mean or
+        // the time constants; it is kept when given.
+        if (values.contains("Pim") && values.contains("t"))
+          p.Pim = base::TimeSeries(values.at("t").get<std::vector<double>>(),
+                                   values.at("Pim").get<std::vector<double>>(),
+                                   filename + ": " + where + " (Pim)");
+        add(name, OutletModel::make_coronary(p));
+      }
     return models;
   }
 } // namespace kessel::periodicity

@@ -37,13 +37,55 @@ namespace kessel::periodicity
 
 
 
+  std::string
+  quoted(const std::string &text)
+  {
+    if (text.find_first_of(",\"\n") == std::string::npos)
+      return text;
+    std::string q = "\"";
+    for (const char c : text)
+      q += (c == '"') ? std::string("\"\"") : std::string(1, c);
+    return q + '"';
+  }
+
+
+
+  std::string
+  outlet_count(const Analysis &analysis)
+  {
+    unsigned int n[3] = {0, 0, 0};
+    for (const auto &o : analysis.outlets)
+      ++n[static_cast<int>(o.model.type)];
+    const std::size_t  total = analysis.outlets.size();
+    std::ostringstream s;
+    if (n[0] == total)
+      s << total << " RCR outlet" << (total == 1 ? "" : "s");
+    else
+      {
+        s << total << " outlet" << (total == 1 ? "" : "s") << " (";
+        const char *names[3] = {"RCR", "resistance", "coronary"};
+        bool        first    = true;
+        for (unsigned int k = 0; k < 3; ++k)
+          if (n[k] > 0)
+            {
+              s << (first ? "" : ", ") << n[k] << ' ' << names[k];
+              first = false;
+            }
+        s << ')';
+      }
+    return s.str();
+  }
+
+
+
   void
   write_periodicity_csv(const Analysis &analysis, std::ostream &out)
   {
     out << "outlet,cycle,tau_over_T,alpha,mean_flow,mean_pressure,"
            "mean_pressure_periodic,asymptotic_error,cyclic_error,"
            "flow_cyclic_error,pointwise_error,cycles_to_tolerance,"
-           "cycles_from_rest,converged,tau_s,observed_tau_s\n";
+           "cycles_from_rest,converged,tau_s,observed_tau_s,outlet_type,"
+           "not_analysed\n";
     for (const auto &o : analysis.outlets)
       for (const auto &m : o.cycles)
         out << o.name << ',' << m.cycle << ',' << format_number(o.tau_over_T)
@@ -57,8 +99,9 @@ namespace kessel::periodicity
             << format_number(m.pointwise_error) << ',' << m.cycles_to_tolerance
             << ',' << o.cycles_from_rest << ','
             << (m.converged ? "true" : "false") << ','
-            << format_number(o.rcr.time_constant()) << ','
-            << format_number(o.observed_tau) << '\n';
+            << format_number(o.model.time_constant()) << ','
+            << format_number(o.observed_tau) << ',' << o.model.type_name()
+            << ',' << quoted(o.not_analysed) << '\n';
   }
 
 
@@ -66,10 +109,13 @@ namespace kessel::periodicity
   void
   print_periodicity_report(const Analysis &analysis, std::ostream &out)
   {
-    out << analysis.outlets.size() << " RCR outlets, " << analysis.n_cycles
+    out << outlet_count(analysis) << ", " << analysis.n_cycles
         << " complete cycle" << (analysis.n_cycles == 1 ? "" : "s") << " of "
         << analysis.period << " s, tolerance " << percent(analysis.tolerance)
         << '\n';
+    if (analysis.flows_reversed)
+      out << "(the history's flows are positive into the model: the outlets' "
+             "net mean flow is negative; their signs are reversed)\n";
     if (analysis.n_ignored_samples > 0)
       out << "(the last " << analysis.n_ignored_samples
           << " samples form no complete cycle and are ignored)\n";
@@ -77,7 +123,11 @@ namespace kessel::periodicity
     // The last cycle of every outlet.
     const unsigned int last = analysis.n_cycles - 1;
     out << "cycle " << last << ":\n";
-    out << std::left << std::setw(20) << "  outlet" << std::right
+    // The name column fits the longest cap name (at least 18 wide).
+    std::size_t width = 18;
+    for (const auto &o : analysis.outlets)
+      width = std::max(width, o.name.size() + 1);
+    out << std::left << std::setw(width + 2) << "  outlet" << std::right
         << std::setw(7) << "tau/T" << std::setw(7) << "alpha" << std::setw(14)
         << "mean p" << std::setw(14) << "periodic p" << std::setw(12)
         << "asymptotic" << std::setw(10) << "cyclic" << std::setw(12)
@@ -86,7 +136,13 @@ namespace kessel::periodicity
     for (const auto &o : analysis.outlets)
       {
         const auto &m = o.cycles[last];
-        out << "  " << std::left << std::setw(18) << o.name << std::right
+        if (!o.not_analysed.empty())
+          {
+            out << "  " << std::left << std::setw(width) << o.name
+                << " not analysed: " << o.not_analysed << '\n';
+            continue;
+          }
+        out << "  " << std::left << std::setw(width) << o.name << std::right
             << std::fixed << std::setprecision(2) << std::setw(7)
             << o.tau_over_T << std::setw(7) << o.alpha << std::setprecision(1)
             << std::setw(14) << m.mean_pressure << std::setw(14)
@@ -106,17 +162,33 @@ namespace kessel::periodicity
           {
             double asymptotic = 0., cyclic = 0.;
             for (const auto &o : analysis.outlets)
-              {
-                asymptotic = std::max(asymptotic, o.cycles[n].asymptotic_error);
-                cyclic     = std::max(cyclic, o.cycles[n].cyclic_error);
-              }
+              if (o.not_analysed.empty())
+                {
+                  asymptotic =
+                    std::max(asymptotic, o.cycles[n].asymptotic_error);
+                  cyclic = std::max(cyclic, o.cycles[n].cyclic_error);
+                }
             out << "  cycle " << std::setw(3) << n << std::setw(12)
                 << percent(asymptotic) << std::setw(12)
                 << (n == 0 ? "-" : percent(cyclic)) << '\n';
           }
       }
 
-    out << "model time constant: mean Rd C = "
+    bool pointwise_missing = false;
+    for (const auto &o : analysis.outlets)
+      pointwise_missing = pointwise_missing || !o.model.has_periodic_pressure();
+    if (pointwise_missing)
+      out << "note: a coronary outlet's pointwise limit cycle is not computed; "
+             "its asymptotic error compares cycle means, the periodic one "
+             "exact (P_v + (Ra1 + Ra2 + Rv1) mean Q), and its tau/T is the "
+             "slower of its two time constants\n";
+    const bool all_rcr =
+      std::all_of(analysis.outlets.begin(),
+                  analysis.outlets.end(),
+                  [](const OutletAnalysis &o) {
+                    return o.model.type == OutletModel::Type::rcr;
+                  });
+    out << "model time constant: mean " << (all_rcr ? "Rd C" : "tau") << " = "
         << format_number(analysis.mean_tau, 4) << " s (tau/T = "
         << format_number(analysis.mean_tau / analysis.period, 3)
         << ", alpha = " << format_number(analysis.alpha, 3) << ")";
@@ -135,6 +207,8 @@ namespace kessel::periodicity
     for (const auto &o : analysis.outlets)
       {
         const auto &m = o.cycles[last];
+        if (!o.not_analysed.empty())
+          continue;
         if (m.asymptotic_error >= worst)
           {
             worst      = m.asymptotic_error;
@@ -142,16 +216,19 @@ namespace kessel::periodicity
           }
         more = std::max(more, m.cycles_to_tolerance);
       }
+    const std::string every = analysis.n_analysed == analysis.outlets.size() ?
+                                "every outlet" :
+                                "every analysed outlet";
     if (analysis.converged)
-      out << "Verdict: PERIODIC: every outlet is within "
+      out << "Verdict: PERIODIC: " << every << " is within "
           << percent(analysis.tolerance) << " of its periodic state (first in "
           << "cycle " << analysis.first_converged_cycle << "; largest error "
           << percent(worst) << " at " << worst_name << ")\n";
     else if (worst <= analysis.tolerance && analysis.n_cycles == 1)
-      out << "Verdict: NOT SHOWN PERIODIC: every outlet's pressure is within "
-          << percent(analysis.tolerance) << " of its periodic state (largest "
-          << percent(worst) << " at " << worst_name
-          << "), but the flow criterion needs a second cycle\n";
+      out << "Verdict: NOT SHOWN PERIODIC: " << every
+          << "'s pressure is within " << percent(analysis.tolerance)
+          << " of its periodic state (largest " << percent(worst) << " at "
+          << worst_name << "), but the flow criterion needs a second cycle\n";
     else
       out << "Verdict: NOT PERIODIC: the largest asymptotic error is "
           << percent(worst) << " at " << worst_name << "; about " << more
@@ -171,7 +248,7 @@ namespace kessel::periodicity
     std::vector<std::pair<double, std::string>> errors;
     unsigned int                                more = 0;
     for (const auto &o : analysis.outlets)
-      if (!o.cycles.empty())
+      if (!o.cycles.empty() && o.not_analysed.empty())
         {
           errors.emplace_back(o.cycles.back().asymptotic_error, o.name);
           more = std::max(more, o.cycles.back().cycles_to_tolerance);

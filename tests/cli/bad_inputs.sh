@@ -169,6 +169,14 @@ printf '{"period_s": 1.0, "rcr": {"out": {"Rp": 100, "C": 0, "Rd": 1000}}}' > ze
 expect "BC.json: zero capacitance" pe zeroc.json "C > 0" -- "$kessel" periodicity good.csv zeroc.json --output pe
 printf '{"period_s": 1.0, "rcr": {"out": {"Rp": 100, "C": 1e-4}}}' > nord.json
 expect "BC.json: missing Rd" pe nord.json "Rd" -- "$kessel" periodicity good.csv nord.json --output pe
+printf '{"period_s": 1.0, "resistance": {"out": {"R": -5, "Po": 0}}}' > negr.json
+expect "BC.json: negative resistance" pe negr.json "R >= 0" -- "$kessel" periodicity good.csv negr.json --output pe
+printf '{"period_s": 1.0, "coronary": {"out": {"Ra1": 1e5, "Rv1": 1e5, "Ca": 1e-7, "Cc": 1e-6}}}' > nora2.json
+expect "BC.json: coronary without Ra2" pe nora2.json "Ra2" -- "$kessel" periodicity good.csv nora2.json --output pe
+printf '{"period_s": 1.0, "rcr": {"out": {"Rp": 100, "C": 1e-4, "Rd": 1000}}, "resistance": {"out": {"R": 5}}}' > twice.json
+expect "BC.json: outlet in two blocks" pe twice.json "two boundary conditions" -- "$kessel" periodicity good.csv twice.json --output pe
+mkdir -p emptycohort
+expect "cohort: no models" pe emptycohort "no <model>_bc.json" -- "$kessel" periodicity --cohort emptycohort --output pe
 
 # ---- outlet condition files (rcrt.dat, resistance.dat, JSON), from rcr-pipe.prm --
 ofile() { # ofile NAME FILE [FACES-FILE]: NAME.prm reads its outlets from FILE

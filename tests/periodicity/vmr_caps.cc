@@ -21,9 +21,9 @@ main()
         periodicity::read_outlet_models(dir + model + "_rcr.json");
       const auto table = base::Table::read(dir + model + "_caps.csv");
       std::vector<periodicity::OutletHistory> outlets;
-      for (const auto &[name, rcr] : bcs.rcr)
+      for (const auto &[name, model] : bcs.outlets)
         outlets.push_back(
-          {name, rcr, table.column("Q_" + name), table.column("p_" + name)});
+          {name, model, table.column("Q_" + name), table.column("p_" + name)});
       const auto &time = table.column("time");
       const auto  analysis =
         periodicity::analyse(time, outlets, bcs.period, 0.01, time.front());

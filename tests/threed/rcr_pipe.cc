@@ -62,7 +62,7 @@ main(int argc, char **argv)
   const auto models =
     kessel::periodicity::read_outlet_models("results/outlet_bcs.json");
   kessel::periodicity::OutletHistory outlet{"outlet",
-                                            models.rcr.at("outlet"),
+                                            models.outlets.at("outlet"),
                                             q,
                                             p};
   const auto                         analysis =

@@ -33,7 +33,7 @@ main(int argc, char **argv)
   const auto analysis =
     kessel::periodicity::analyse(t,
                                  {{"outlet",
-                                   models.rcr.at("outlet"),
+                                   models.outlets.at("outlet"),
                                    history.column("Q_outlet"),
                                    history.column("p_outlet")}},
                                  models.period,

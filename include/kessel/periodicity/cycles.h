@@ -34,7 +34,9 @@ namespace kessel::periodicity
    * How a sampled history splits into cycles: cycle n covers
    * [t_start + nT, t_start + (n+1)T). A cycle is complete when the samples
    * reach to within 1.01 sampling intervals of its end (so data sampled at
-   * dt, 2 dt, ..., T counts as one cycle). Incomplete trailing samples are
+   * dt, 2 dt, ..., T counts as one cycle; a history shorter than one period,
+   * a stored cycle, may stop two intervals short). Incomplete trailing
+   * samples are
    * reported in @p n_ignored_samples.
    */
   struct CyclePartition

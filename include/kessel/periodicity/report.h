@@ -8,6 +8,14 @@
 
 namespace kessel::periodicity
 {
+  /// @p text as one CSV field: quoted if it holds a comma, quote or newline.
+  std::string
+  quoted(const std::string &text);
+
+  /// "5 RCR outlets" or "7 outlets (5 RCR, 2 coronary)".
+  std::string
+  outlet_count(const Analysis &analysis);
+
   /// @p x with @p digits significant digits; empty for NaN (a CSV blank).
   std::string
   format_number(const double x, const int digits = 10);

@@ -1,0 +1,97 @@
+#ifndef KESSEL_PERIODICITY_OUTLET_MODEL_H
+#define KESSEL_PERIODICITY_OUTLET_MODEL_H
+
+#include <kessel/lumped/coronary.h>
+#include <kessel/lumped/windkessel.h>
+
+#include <string>
+#include <vector>
+
+namespace kessel::periodicity
+{
+  /**
+   * The 0D model of one outlet as the periodicity analysis sees it: driven by
+   * the simulated outlet flow Q(t) (cm^3/s), it predicts the outlet pressure
+   * of the periodic state. Three kinds, the boundary conditions of the
+   * Vascular Model Repository's simulations:
+   * - RCR: exact limit cycle for a piecewise-linear Q, tau = Rd C;
+   * - resistance P = Po + R Q: periodic at once (no time constant);
+   * - coronary (Kim et al. 2010, svZeroDSolver's CORONARY): two capacitors,
+   *   two time constants from the eigenvalues of its flow-driven 2x2 system;
+   *   its pointwise limit cycle (with the intramyocardial pressure) is not
+   *   computed here, but its periodic cycle mean is exact, since the
+   *   capacitor flows of a periodic state average to zero.
+   */
+  struct OutletModel
+  {
+    enum class Type
+    {
+      rcr,
+      resistance,
+      coronary
+    };
+
+    Type                  type = Type::rcr;
+    lumped::RCRParameters rcr;
+    /// Resistance outlet: R in dyn s/cm^5 and Po in dyn/cm^2.
+    double                         resistance = 0., pressure = 0.;
+    lumped::CoronaryBC::Parameters coronary;
+
+    OutletModel() = default;
+
+    /// An RCR outlet (implicit: the monitors of 0D, 1D and 3D runs pass
+    /// RCRs).
+    OutletModel(const lumped::RCRParameters &rcr);
+
+    static OutletModel
+    make_resistance(const double R, const double Po);
+
+    static OutletModel
+    make_coronary(const lumped::CoronaryBC::Parameters &parameters);
+
+    /// "RCR", "resistance" or "coronary".
+    std::string
+    type_name() const;
+
+    /// The time constants of the flow-driven model in s, slowest first
+    /// (none for a resistance).
+    std::vector<double>
+    time_constants() const;
+
+    /// The slowest time constant in s (0 for a resistance): it governs the
+    /// approach to the periodic state.
+    double
+    time_constant() const;
+
+    /// Sum of the series resistances from the outlet to the distal pressure
+    /// (dyn s/cm^5): Rp + Rd, R, Ra1 + Ra2 + Rv1.
+    double
+    total_resistance() const;
+
+    /// The time-averaged distal pressure (dyn/cm^2): mean Pd, Po, P_v.
+    double
+    distal_pressure() const;
+
+    /// The exact cycle mean of the periodic outlet pressure driven by a flow
+    /// of cycle mean @p mean_flow: distal_pressure() + total_resistance()
+    /// mean_flow (every capacitor's mean flow vanishes on a limit cycle).
+    double
+    periodic_mean_pressure(const double mean_flow) const;
+
+    /// Whether periodic_pressure() is available (RCR, resistance).
+    bool
+    has_periodic_pressure() const;
+
+    /// The periodic outlet pressure at the samples @p times of one closed
+    /// cycle of flow @p flow (see RCRParameters::periodic_capacitor_pressure).
+    std::vector<double>
+    periodic_pressure(const std::vector<double> &times,
+                      const std::vector<double> &flow) const;
+
+    /// Throws with the outlet's @p name if a parameter is out of range.
+    void
+    check(const std::string &name) const;
+  };
+} // namespace kessel::periodicity
+
+#endif
