@@ -5,6 +5,8 @@
 #include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 
+#include <cctype>
+#include <fstream>
 #include <sstream>
 
 namespace kessel::apps
@@ -38,6 +40,28 @@ namespace kessel::apps
       log);
     return checkpoint;
   }
+  std::ofstream
+  open_step_log(const std::string &filename, const unsigned int last_step)
+  {
+    // The interrupted run's rows up to the checkpoint; its later rows are
+    // written again.
+    std::vector<std::string> kept;
+    {
+      std::ifstream in(filename);
+      std::string   line;
+      while (in && std::getline(in, line))
+        if (!line.empty() && std::isdigit(line[0]) &&
+            std::stoul(line.substr(0, line.find(','))) <= last_step)
+          kept.push_back(line);
+    }
+    std::ofstream out(filename);
+    AssertThrow(out, dealii::ExcMessage("Cannot write " + filename));
+    out << "step,time,dt,substeps,newton_iterations,linear_iterations,"
+           "retries,wall_s\n";
+    for (const auto &line : kept)
+      out << line << '\n';
+    return out;
+  }
 } // namespace kessel::apps
 
 
@@ -55,6 +79,14 @@ namespace kessel::apps
                       "every this many time steps (0: never); a run until "
                       "periodic also writes one at the end of every cardiac "
                       "cycle, and every run when it gets SIGTERM or SIGINT.");
+    prm.declare_entry("Wall time between checkpoints",
+                      "30",
+                      dealii::Patterns::Double(0.),
+                      "Also write a checkpoint whenever this much wall time "
+                      "[min] has passed since the run started or wrote "
+                      "its last one, so that a killed run loses at most "
+                      "this much (0: never by time). Runs shorter than the "
+                      "interval write none.");
     prm.declare_entry("Checkpoints kept",
                       "2",
                       dealii::Patterns::Integer(1),
@@ -74,9 +106,10 @@ namespace kessel::apps
   ThreeDRun::parse_checkpoint_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Checkpoint");
-    checkpoint_every = prm.get_integer("Steps between checkpoints");
-    checkpoints_kept = prm.get_integer("Checkpoints kept");
-    resume           = resume || prm.get_bool("Resume");
+    checkpoint_every   = prm.get_integer("Steps between checkpoints");
+    checkpoint_minutes = prm.get_double("Wall time between checkpoints");
+    checkpoints_kept   = prm.get_integer("Checkpoints kept");
+    resume             = resume || prm.get_bool("Resume");
     prm.leave_subsection();
   }
 

@@ -4,6 +4,7 @@
 #include <kessel/apps/threed_checkpoint.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/base/interrupt.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
@@ -230,7 +231,14 @@ namespace kessel::apps
           network::write_mesh_complete(simulation->mesh.serial,
                                        output_directory + "/mesh-complete");
         if (!resumed) // the original run's file holds the initial Pc
-          write_outlet_bcs(output_directory + "/outlet_bcs.json", pc0);
+          {
+            write_outlet_bcs(output_directory + "/outlet_bcs.json", pc0);
+            if (const unsigned int n =
+                  base::remove_checkpoint_files(output_directory))
+              print << "Removed " << n << " checkpoint" << (n == 1 ? "" : "s")
+                    << " of an earlier run in " << output_directory
+                    << " (this run starts anew; --resume continues one)\n";
+          }
         if (!used_parameters.empty())
           base::write_used_parameters(output_directory,
                                       used_parameters,
@@ -252,6 +260,10 @@ namespace kessel::apps
           history << ",Q_" << name << ",p_" << name;
         history << '\n' << std::setprecision(12);
       }
+    std::ofstream steps; // steps.csv: every step, its substeps and retries
+    if (root)
+      steps = open_step_log(output_directory + "/steps.csv",
+                            resumed ? resumed->solver.step : 0);
     std::vector<std::vector<double>> rows;    // the history, for the last cycle
     std::vector<std::vector<double>> written; // every row of outlets.csv
     // jump: cap pressure shifts after an outlet-state step (see below).
@@ -312,7 +324,16 @@ namespace kessel::apps
       }
     else
       record();
+    // Checkpoints by wall time as well, decided on rank 0 for all ranks.
+    dealii::Timer since_checkpoint;
+    const auto    checkpoint_due = [&]() {
+      const bool due = checkpoint_minutes > 0. &&
+                       since_checkpoint.wall_time() >= 60. * checkpoint_minutes;
+      return dealii::Utilities::MPI::broadcast(comm, due, 0);
+    };
     const auto checkpoint = [&]() {
+      since_checkpoint.restart();
+      dealii::Timer    writing;
       ThreeDCheckpoint c;
       c.solver      = solver.save_state();
       c.history     = written;
@@ -325,9 +346,12 @@ namespace kessel::apps
           c.outlets[simulation->mesh.serial.faces.at(id).name] = state.str();
         }
       if (root)
-        print << "Checkpoint: "
-              << write_checkpoint(output_directory, c, checkpoints_kept)
-              << '\n';
+        {
+          const auto file =
+            write_checkpoint(output_directory, c, checkpoints_kept);
+          print << "Checkpoint: " << file << " (" << std::setprecision(3)
+                << writing.wall_time() << " s)\n";
+        }
     };
     const base::InterruptGuard interrupt;
 
@@ -346,17 +370,31 @@ namespace kessel::apps
     for (unsigned int n = solver.step(); n < total_steps && !periodic; ++n)
       {
         const threed::StepReport r = solver.advance();
-        AssertThrow(r.converged,
-                    dealii::ExcMessage(
-                      "Navier-Stokes: step " + std::to_string(r.step) +
-                      " (t = " + std::to_string(r.time) +
-                      " s) failed: " + r.failure + "; relative residual " +
-                      std::to_string(r.relative_residual) +
-                      ". The outlet history up to the previous step is in " +
-                      output_directory +
-                      "/outlets.csv, the last checkpoint (if any) beside "
-                      "it: `kessel run FILE.prm --resume` continues from "
-                      "there."));
+        for (const auto &retry : r.retries)
+          print << "Step " << r.step << ": " << retry << "; retried\n";
+        if (root)
+          steps << r.step << ',' << std::setprecision(12) << r.time << ','
+                << r.dt << ',' << r.substeps << ',' << r.newton_iterations
+                << ',' << r.linear_iterations << ',' << r.retries.size() << ','
+                << std::setprecision(4) << r.wall_time << std::endl;
+        if (!r.converged)
+          {
+            // The solver is back at the last good step: keep it.
+            checkpoint();
+            AssertThrow(
+              false,
+              dealii::ExcMessage(
+                "Navier-Stokes: step " + std::to_string(r.step) +
+                " (t = " + std::to_string(r.time) + " s) failed after " +
+                std::to_string(r.retries.size()) + " attempts: " + r.failure +
+                "; relative residual " + std::to_string(r.relative_residual) +
+                ". The outlet history up to the previous step is "
+                "in " +
+                output_directory +
+                "/outlets.csv and steps.csv, a checkpoint of that "
+                "step beside it: `kessel run FILE.prm --resume` "
+                "continues from there."));
+          }
         record();
         if (monitor)
           print << std::setw(5) << (r.step - 1) / steps_per_cycle + 1
@@ -411,7 +449,7 @@ namespace kessel::apps
         interrupted = interrupt.requested(comm);
         if ((checkpoint_every > 0 && r.step % checkpoint_every == 0) ||
             (monitor && r.step % steps_per_cycle == 0 && !periodic) ||
-            interrupted)
+            interrupted || (checkpoint_due() && n + 1 < total_steps))
           checkpoint();
         if (interrupted)
           {

@@ -63,6 +63,17 @@ namespace kessel::base
 
 
 
+  unsigned int
+  remove_checkpoint_files(const std::string &directory)
+  {
+    const auto found = checkpoints(directory);
+    for (const auto &[step, path] : found)
+      std::filesystem::remove(path);
+    return found.size();
+  }
+
+
+
   std::string
   read_latest_checkpoint_file(
     const std::string                              &directory,
@@ -74,10 +85,11 @@ namespace kessel::base
       !found.empty(),
       dealii::ExcMessage(
         "Resume: no checkpoint-<step>.bin in '" + directory +
-        "' (runs write them there: 3D runs with Checkpoint/Steps "
-        "between checkpoints and at the end of every cycle of a "
-        "run until periodic, 0D and 1D runs until periodic at the end "
-        "of every cycle)."));
+        "' (runs write them there: 3D runs every Checkpoint/Wall time "
+        "between checkpoints (30 min by default) and Steps between "
+        "checkpoints, at the end of every cycle of a run until periodic "
+        "and when a step fails for good; 0D and 1D runs until periodic at "
+        "the end of every cycle)."));
     for (auto it = found.rbegin(); it != found.rend(); ++it)
       {
         try

@@ -83,6 +83,24 @@ namespace kessel::threed
                       "(dimensionless; 0: the Relative residual tolerance, "
                       "so that a looser residual tolerance is not undone "
                       "by a strict increment).");
+    prm.declare_entry("Step retries",
+                      "2",
+                      dealii::Patterns::Integer(0, 8),
+                      "A time step that fails (Newton or FGMRES do not "
+                      "converge, or the residual is not finite) is taken "
+                      "again from the last good state in 2, 4, ... substeps, "
+                      "this many halvings (dimensionless; the substeps are "
+                      "kept for three more steps), then once more with the "
+                      "exact Newton tangent and a ten times tighter linear "
+                      "tolerance; only then does the run stop, with a "
+                      "checkpoint of the last good step. 0: a failed step "
+                      "stops the run.");
+    prm.declare_entry("Fail first attempt of step",
+                      "0",
+                      dealii::Patterns::Integer(0),
+                      "For testing the recovery: the first attempt of this "
+                      "time step (a step number, dimensionless; 0: none) is "
+                      "reported as failed.");
     prm.leave_subsection();
     LinearSolverParameters::declare_parameters(prm);
   }
@@ -108,6 +126,8 @@ namespace kessel::threed
     residual_tolerance    = prm.get_double("Relative residual tolerance");
     absolute_tolerance    = prm.get_double("Absolute residual tolerance");
     increment_tolerance   = prm.get_double("Increment tolerance");
+    step_retries          = prm.get_integer("Step retries");
+    fail_step             = prm.get_integer("Fail first attempt of step");
     if (increment_tolerance == 0.)
       increment_tolerance = residual_tolerance;
     reuse_tangent = prm.get("Tangent") == "once per step";

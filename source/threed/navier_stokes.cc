@@ -109,6 +109,7 @@ namespace kessel::threed
   NavierStokes::setup()
   {
     dealii::TimerOutput::Scope scope(d->timer, "setup");
+    d->owned_dof_vertex.clear();
     const bool                 simplex = d->mesh.simplex;
     if (simplex)
       {

@@ -91,6 +91,13 @@ namespace kessel::threed
     /// Point evaluation (built on first use).
     mutable std::unique_ptr<PointValues> point_values;
     unsigned int                         output_count = 0;
+    /// Step recovery: the substeps per step after a failed step, and the
+    /// good steps taken with them since (step_recovery.cc).
+    unsigned int substeps = 1, good_steps = 0;
+    /// Per owned dof, the serial mesh's vertex * 4 + component at its
+    /// support point (checkpoints; built on first use, cleared by setup()).
+    std::vector<std::pair<dealii::types::global_dof_index, unsigned int>>
+      owned_dof_vertex;
   };
 } // namespace kessel::threed
 

@@ -15,45 +15,56 @@ namespace kessel::threed
   {
     /// Calls f(dof, vertex, component) for every locally owned dof: the
     /// serial mesh's vertex at the dof's support point (P1 and Q1 dofs sit
-    /// on the cell's vertices, in the order of the vertices).
-    template <typename F>
+    /// on the cell's vertices, in the order of the vertices). The map is
+    /// found once (a nearest-vertex search per cell dof, seconds on a
+    /// patient mesh) and kept, so that checkpoints cost a gather only.
+    template <typename Data, typename F>
     void
-    for_owned_dofs(const dealii::DoFHandler<3> &dof,
-                   const dealii::FESystem<3>   &fe,
-                   const network::VolumeMesh   &serial,
-                   const dealii::IndexSet      &owned,
-                   const F                     &f)
+    for_owned_dofs(Data &d, const F &f)
     {
-      namespace bgi = boost::geometry::index;
-      std::vector<std::pair<dealii::Point<3>, unsigned int>> entries;
-      for (unsigned int i = 0; i < serial.points.size(); ++i)
-        entries.emplace_back(serial.points[i], i);
-      const bgi::rtree<std::pair<dealii::Point<3>, unsigned int>,
-                       bgi::linear<16>>
-        tree(entries.begin(), entries.end());
-      std::vector<dealii::types::global_dof_index> indices(fe.dofs_per_cell);
-      std::vector<std::pair<dealii::Point<3>, unsigned int>> hit;
-      for (const auto &cell : dof.active_cell_iterators())
-        if (cell->is_locally_owned())
-          {
-            cell->get_dof_indices(indices);
-            for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
-              if (owned.is_element(indices[i]))
-                {
-                  const auto [component, vertex] =
-                    fe.system_to_component_index(i);
-                  hit.clear();
-                  tree.query(bgi::nearest(cell->vertex(vertex), 1),
-                             std::back_inserter(hit));
-                  AssertThrow(hit.front().first.distance(
-                                cell->vertex(vertex)) <=
-                                1e-9 * (1. + hit.front().first.norm()),
-                              dealii::ExcMessage(
-                                "Checkpoint: a mesh vertex is not a vertex "
-                                "of the serial mesh."));
-                  f(indices[i], hit.front().second, component);
-                }
-          }
+      auto &map = d.owned_dof_vertex;
+      if (map.empty())
+        {
+          namespace bgi      = boost::geometry::index;
+          const auto &serial = d.mesh.serial;
+          const auto &fe     = *d.fe;
+          const auto  owned  = d.dof.locally_owned_dofs();
+          std::vector<std::pair<dealii::Point<3>, unsigned int>> entries;
+          for (unsigned int i = 0; i < serial.points.size(); ++i)
+            entries.emplace_back(serial.points[i], i);
+          const bgi::rtree<std::pair<dealii::Point<3>, unsigned int>,
+                           bgi::linear<16>>
+            tree(entries.begin(), entries.end());
+          std::vector<dealii::types::global_dof_index> indices(
+            fe.dofs_per_cell);
+          std::vector<std::pair<dealii::Point<3>, unsigned int>> hit;
+          std::vector<bool> done(owned.n_elements(), false);
+          for (const auto &cell : d.dof.active_cell_iterators())
+            if (cell->is_locally_owned())
+              {
+                cell->get_dof_indices(indices);
+                for (unsigned int i = 0; i < fe.dofs_per_cell; ++i)
+                  if (owned.is_element(indices[i]) &&
+                      !done[owned.index_within_set(indices[i])])
+                    {
+                      done[owned.index_within_set(indices[i])] = true;
+                      const auto [component, vertex] =
+                        fe.system_to_component_index(i);
+                      hit.clear();
+                      tree.query(bgi::nearest(cell->vertex(vertex), 1),
+                                 std::back_inserter(hit));
+                      AssertThrow(
+                        hit.front().first.distance(cell->vertex(vertex)) <=
+                          1e-9 * (1. + hit.front().first.norm()),
+                        dealii::ExcMessage("Checkpoint: a mesh vertex is not a "
+                                           "vertex of the serial mesh."));
+                      map.emplace_back(indices[i],
+                                       4 * hit.front().second + component);
+                    }
+              }
+        }
+      for (const auto &[dof, code] : map)
+        f(dof, code / 4, code % 4);
     }
   } // namespace
 
@@ -64,14 +75,10 @@ namespace kessel::threed
   {
     // Per rank: the owned velocity dof with the largest |R|, then the
     // largest over ranks (NaN counts as largest).
-    std::vector<double>    local = {-1., 0., 0., 0.};
-    const auto            &rhs   = d->rhs;
-    const dealii::IndexSet owned = d->dof.locally_owned_dofs();
+    std::vector<double> local = {-1., 0., 0., 0.};
+    const auto         &rhs   = d->rhs;
     for_owned_dofs(
-      d->dof,
-      *d->fe,
-      d->mesh.serial,
-      owned,
+      *d,
       [&](const auto         dof,
           const unsigned int vertex,
           const unsigned int component) {
@@ -98,14 +105,10 @@ namespace kessel::threed
   NavierStokes::save_state() const
   {
     // (vertex * 4 + component, u, u_t) triplets of the owned dofs.
-    std::vector<double>    local;
-    const auto            &solution = d->old_solution;
-    const auto            &rate     = d->old_rate;
-    const dealii::IndexSet owned    = d->dof.locally_owned_dofs();
-    for_owned_dofs(d->dof,
-                   *d->fe,
-                   d->mesh.serial,
-                   owned,
+    std::vector<double> local;
+    const auto         &solution = d->old_solution;
+    const auto         &rate     = d->old_rate;
+    for_owned_dofs(*d,
                    [&](const auto         dof,
                        const unsigned int vertex,
                        const unsigned int component) {
@@ -156,11 +159,7 @@ namespace kessel::threed
                                    " vertices, but the mesh has " +
                                    std::to_string(n) +
                                    " (a checkpoint of another mesh?)."));
-    const dealii::IndexSet owned = d->dof.locally_owned_dofs();
-    for_owned_dofs(d->dof,
-                   *d->fe,
-                   d->mesh.serial,
-                   owned,
+    for_owned_dofs(*d,
                    [&](const auto         dof,
                        const unsigned int vertex,
                        const unsigned int component) {

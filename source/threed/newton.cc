@@ -1,6 +1,7 @@
 // One time step of the 3D solver: generalised-alpha with Newton on the
 // coupled velocity-pressure system, the outlets implicit through their
-// rank-one terms (NavierStokes::advance).
+// rank-one terms (NavierStokes::attempt_step; the retries of a failed step
+// are in step_recovery.cc).
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/solver_control.h>
 
@@ -25,11 +26,10 @@ namespace kessel::threed
 
 
   StepReport
-  NavierStokes::advance()
+  NavierStokes::attempt_step(const double dt)
   {
     dealii::Timer wall;
     const auto   &p      = d->parameters;
-    const double  dt     = p.time_step;
     const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
     const double alpha_f = 1. / (1. + p.rho_infinity);
     const double gamma   = 0.5 + alpha_m - alpha_f;
@@ -38,6 +38,7 @@ namespace kessel::threed
     StepReport report;
     report.step = d->step + 1;
     report.time = t_new;
+    report.dt   = dt;
 
     // Predictor: constant velocity and pressure, the inflow at t_{n+1}.
     d->solution = d->old_solution;
@@ -198,8 +199,7 @@ namespace kessel::threed
     d->old_rate     = rate_new;
     d->old_solution = d->solution;
     d->time         = t_new;
-    ++d->step;
-    double inflow = 0.;
+    double inflow   = 0.;
     for (auto &cap : d->caps)
       {
         const double q = cap.weights.block(0) * d->solution.block(0);

@@ -8,6 +8,7 @@
 #include <boost/serialization/utility.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include <fstream>
 #include <map>
 #include <ostream>
 #include <string>
@@ -49,6 +50,15 @@ namespace kessel::apps
   write_checkpoint(const std::string      &directory,
                    const ThreeDCheckpoint &checkpoint,
                    const unsigned int      keep);
+
+  /**
+   * Opens @p filename, the log of every time step (steps.csv: step, time,
+   * dt, substeps, Newton and GMRES iterations, failed attempts, wall
+   * time), keeping the rows of steps up to @p last_step that an
+   * interrupted run wrote (0 for a new run). Rank 0 only.
+   */
+  std::ofstream
+  open_step_log(const std::string &filename, const unsigned int last_step);
 
   /**
    * The newest checkpoint in @p directory that reads back completely (an

@@ -148,6 +148,8 @@ namespace kessel::apps
     /// Checkpoints every this many steps (0: none) and at the end of every
     /// cycle of a run until periodic; the newest kept of them survive.
     unsigned int checkpoint_every = 0, checkpoints_kept = 2;
+    /// Wall time between checkpoints in minutes (0: never by time).
+    double checkpoint_minutes = 30.;
     /// Continue from the newest checkpoint instead of the initial condition.
     bool resume = false;
     /// Initial condition: zero, steady or 1d.

@@ -24,6 +24,12 @@ namespace kessel::base
                         const std::string  &data,
                         const unsigned int  keep);
 
+  /// Removes every checkpoint-<step>.bin of @p directory (a new run's
+  /// start: an earlier run's checkpoints would be resumed instead of its
+  /// own); returns how many there were.
+  unsigned int
+  remove_checkpoint_files(const std::string &directory);
+
   /**
    * Hands the data of the newest checkpoint in @p directory to @p load; if
    * the file is incomplete or @p load throws, says so on @p log and tries

@@ -37,7 +37,12 @@ namespace kessel::threed
     double       increment_tolerance = 1e-6;
     /// Modified Newton: the tangent of the predictor for the whole step
     /// (refreshed when convergence is slow).
-    bool                   reuse_tangent = true;
+    bool reuse_tangent = true;
+    /// Halvings of a failed step before the exact-tangent attempt (0: a
+    /// failed step is not retried).
+    unsigned int step_retries = 2;
+    /// Testing: the first attempt of this step fails (0: none).
+    unsigned int           fail_step = 0;
     LinearSolverParameters linear;
 
     static void
@@ -61,6 +66,13 @@ namespace kessel::threed
     bool   converged = false;
     /// Why the step failed (empty if it converged).
     std::string failure;
+    /// Length of the step (s) and the substeps it was taken in (1 unless
+    /// it was retried).
+    double       dt       = 0.;
+    unsigned int substeps = 1;
+    /// The failed attempts before the step succeeded (or before it was
+    /// given up), each with its cause.
+    std::vector<std::string> retries;
   };
 
   /**
@@ -123,7 +135,15 @@ namespace kessel::threed
     void
     set_time_step(double time_step);
 
-    /// Advances one time step; throws if Newton does not converge.
+    /**
+     * Advances one time step of the Time step parameter. A failed attempt
+     * (Newton or FGMRES not converging, a residual that is not finite)
+     * commits nothing; the step is then taken again from the last good
+     * state in 2, 4, ... substeps (Step retries halvings), the substeps
+     * kept for the next few steps, and at last with the exact Newton tangent
+     * and a ten times tighter linear tolerance. If every attempt fails, the
+     * state is the last good one and the report is not converged.
+     */
     StepReport
     advance();
 
@@ -198,6 +218,12 @@ namespace kessel::threed
     timer();
 
   private:
+    /// One attempt at a step of length @p dt (equal to the parameters'
+    /// time step, which the assembly reads) from the committed state:
+    /// commits (solution, time, outlets) only if it converges; does not
+    /// count steps (newton.cc).
+    StepReport
+    attempt_step(double dt);
     void
     assemble(bool with_matrix);
     void
