@@ -301,7 +301,7 @@ namespace kessel::apps
       reference =
         base::Table::read(reference_file).without_names(skipped_names);
 
-    std::filesystem::create_directories(output_directory);
+    base::prepare_output_directory(output_directory);
     std::unique_ptr<periodicity::Analysis> analysis;
     const auto                             results =
       run_model(*model,

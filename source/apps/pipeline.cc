@@ -6,7 +6,6 @@
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
-#include <kessel/base/error_context.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
 #include <kessel/initial/oned_start.h>
@@ -154,6 +153,10 @@ namespace kessel::apps
         ThreeDRun::Statistics statistics;
         double                wall = 0.;
       };
+      // Its results and report must be writable before any stage runs.
+      base::on_root(MPI_COMM_WORLD, [&]() {
+        base::prepare_output_directory(base_directory + "/report");
+      });
       std::vector<Result> results;
       dealii::Timer       total;
       for (const auto &condition : conditions)

@@ -5,6 +5,7 @@
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/checkpoint_file.h>
+#include <kessel/base/error_context.h>
 #include <kessel/base/interrupt.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
@@ -156,6 +157,10 @@ namespace kessel::apps
                              unit_note);
     if (!unit_note.empty())
       print << unit_note << '\n';
+    // Before the mesh and the initial condition: results that cannot be
+    // written are found now, not after the run.
+    base::on_root(comm,
+                  [&]() { base::prepare_output_directory(output_directory); });
     const auto simulation = make_simulation(comm, print);
     auto      &solver     = *simulation->solver;
 
@@ -346,12 +351,22 @@ namespace kessel::apps
           c.outlets[simulation->mesh.serial.faces.at(id).name] = state.str();
         }
       if (root)
-        {
-          const auto file =
-            write_checkpoint(output_directory, c, checkpoints_kept);
-          print << "Checkpoint: " << file << " (" << std::setprecision(3)
-                << writing.wall_time() << " s)\n";
-        }
+        try
+          {
+            const auto file =
+              write_checkpoint(output_directory, c, checkpoints_kept);
+            print << "Checkpoint: " << file << " (" << std::setprecision(3)
+                  << writing.wall_time() << " s)\n";
+          }
+        catch (const std::exception &e)
+          {
+            // A full disk: the earlier checkpoints are intact (the new
+            // one is written under a temporary name); the run goes on.
+            print << "Checkpoint of step " << c.solver.step
+                  << " FAILED: " << base::error_message(e)
+                  << "; the earlier checkpoints are intact, the run "
+                     "continues\n";
+          }
     };
     const base::InterruptGuard interrupt;
 

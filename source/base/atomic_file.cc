@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace kessel::base
 {
@@ -63,6 +64,35 @@ namespace kessel::base
   AtomicFile::filename() const
   {
     return target;
+  }
+
+
+
+  void
+  prepare_output_directory(const std::string &directory)
+  {
+    const auto fail = [&](const std::string &reason) {
+      AssertThrow(false,
+                  dealii::ExcMessage(
+                    "Cannot write into the output directory '" + directory +
+                    "' (" + reason +
+                    "): choose another Output directory (or "
+                    "--output), or make it writable."));
+    };
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error)
+      fail(error.message());
+    const std::string probe =
+      directory + "/.kessel-write-test" + std::to_string(::getpid());
+    {
+      std::ofstream out(probe);
+      out << "kessel\n";
+      out.flush();
+      if (!out)
+        fail("a file cannot be created there");
+    }
+    std::filesystem::remove(probe, error);
   }
 
 

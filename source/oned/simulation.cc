@@ -159,7 +159,7 @@ namespace kessel::oned
                                    options.maximum_cycles * steps_per_cycle :
                                    model.options.max_steps;
 
-    std::filesystem::create_directories(options.output_directory);
+    base::prepare_output_directory(options.output_directory);
     std::vector<double>                 times;
     std::vector<std::vector<double>>    outlet_values;
     std::vector<dealii::Vector<double>> saved;

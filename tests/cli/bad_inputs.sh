@@ -73,6 +73,20 @@ edit none 's/outlet: RCR 121 1.5e-4 1212 0//'
 expect "prm: a boundary with no condition" $out none.prm "'outlet' of the 3D mesh (inlet inlet) has no outlet condition (none is given)" -- "$kessel" run none.prm
 edit ghost 's/outlet: RCR 121 1.5e-4 1212 0/outlet: RCR 121 1.5e-4 1212 0; ghost: RCR 1 1e-4 1 0/'
 expect "prm: a condition for no boundary" $out ghost.prm "'ghost'" -- "$kessel" run ghost.prm
+# Results that cannot be written: found before the mesh is built. (A
+# directory made read-only would do for a user; root, as in CI, may write
+# there anyway, so a path through a regular file stands in for it.)
+touch afile
+edit unwritable 's|^set Output directory = rcr-pipe-results|set Output directory = afile/results|'
+expect "prm: output directory cannot be written" $out unwritable.prm "Cannot write into the output directory 'afile/results'" -- "$kessel" run unwritable.prm
+if grep -q "3D mesh" stdout.txt; then
+  echo "FAIL: the unwritable output directory was found only after the mesh"; failures=$((failures + 1))
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  mkdir -p readonly && chmod 555 readonly
+  edit readonly 's|^set Output directory = rcr-pipe-results|set Output directory = readonly/results|'
+  expect "prm: read-only output directory" $out readonly.prm "Cannot write into the output directory 'readonly/results'" -- "$kessel" run readonly.prm
+fi
 edit shortrcr 's/outlet: RCR 121 1.5e-4 1212 0/outlet: RCR 121 1.5e-4/'
 expect "prm: RCR with too few values" $out shortrcr.prm "RCR" -- "$kessel" run shortrcr.prm
 edit negc 's/outlet: RCR 121 1.5e-4 1212 0/outlet: RCR 121 -1.5e-4 1212 0/'
@@ -141,6 +155,8 @@ jedit jtype "d['simulation_parameters']['number_of_time_pts_per_cardiac_cycle'] 
 expect "0D JSON: wrong type" zd jtype.json "number_of_time_pts_per_cardiac_cycle" -- "$kessel" run jtype.json zd/outlets.csv
 jedit novessels "del d['vessels']"
 expect "0D JSON: no vessels" zd novessels.json "novessels.json" -- "$kessel" run novessels.json zd/outlets.csv
+
+expect "0D: output directory cannot be written" zd "'afile/zd'" "Cannot write into the output directory" -- "$kessel" run "$zerod" --until-periodic --output afile/zd
 
 # ---- svOneDSolver .in -----------------------------------------------------
 oned=$data/svoned/cases/02_simpleArtery_Resistance.in

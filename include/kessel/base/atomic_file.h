@@ -40,6 +40,15 @@ namespace kessel::base
   std::string
   directory_of(const std::string &path);
 
+  /**
+   * Creates the output directory @p directory if needed and writes and
+   * removes a probe file in it, so that a run whose results could not be
+   * written fails at its start, not after hours of computing; throws with
+   * the directory and the reason otherwise.
+   */
+  void
+  prepare_output_directory(const std::string &directory);
+
   /// @p path if absolute, else relative to @p directory.
   std::string
   resolve_path(const std::string &path, const std::string &directory);
