@@ -65,6 +65,7 @@ namespace kessel::periodicity
     analysis.period            = period;
     analysis.tolerance         = tolerance;
     analysis.n_cycles          = partition.n_cycles();
+    analysis.n_samples         = times.size();
     analysis.n_ignored_samples = partition.n_ignored_samples;
 
     for (const auto &outlet : outlets)

@@ -95,7 +95,7 @@ namespace kessel::periodicity
                       dealii::ExcMessage("no results file " + caps_file));
           row.analysis =
             analyse_files(caps_file, models, bc_file, tolerance, std::nan(""));
-          row.n_samples = base::Table::read(caps_file).n_rows();
+          row.n_samples = row.analysis.n_samples;
         }
       catch (const std::exception &e)
         {

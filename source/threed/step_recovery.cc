@@ -111,7 +111,7 @@ namespace kessel::threed
     const unsigned int most = 1u << p.step_retries;
     unsigned int       n    = std::min(d->substeps, most);
     StepReport         r;
-    for (unsigned int attempt = 0;; ++attempt)
+    for (;;)
       {
         const bool last_resort = n > most;
         const auto tangent     = p.reuse_tangent;

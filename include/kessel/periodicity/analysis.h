@@ -84,8 +84,10 @@ namespace kessel::periodicity
     double alpha = 0.;
     /// Observed model time constant: decay of the mean (over outlets)
     /// asymptotic error; NaN if it cannot be fitted.
-    double                      observed_tau      = 0.;
-    unsigned int                n_cycles          = 0;
+    double       observed_tau = 0.;
+    unsigned int n_cycles     = 0;
+    /// Samples of the history, and those after its last complete cycle.
+    std::size_t                 n_samples         = 0;
     std::size_t                 n_ignored_samples = 0;
     std::vector<OutletAnalysis> outlets;
     /// Number of outlets with metrics (not OutletAnalysis::not_analysed).
