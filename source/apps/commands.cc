@@ -23,9 +23,10 @@ namespace kessel::apps
        "Kessel parameter file, or an svMultiPhysics solver.xml (3D)",
        {"kessel run IN.json [OUT.csv] [--until-periodic [TOL]] "
         "[--max-cycles N]",
-        "kessel run IN.json --output DIR [--until-periodic [TOL]] [--resume]",
+        "kessel run IN.json --output DIR [--until-periodic [TOL]] [--resume] "
+        "[--checkpoint-minutes M]",
         "kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N] "
-        "--output DIR [--vtu] [--resume]",
+        "--output DIR [--vtu] [--resume] [--checkpoint-minutes M]",
         "kessel run FILE.prm [--resume]",
         "kessel run solver.xml [--resume]",
         "kessel FILE.prm | FILE.json | solver.xml   (the same as kessel run "
@@ -38,8 +39,9 @@ namespace kessel::apps
        "as the parameter file `kessel convert` makes of it, with results in "
        "<solver.xml's directory>/<its name>-results. Until periodic, every "
        "RCR outlet is run to within TOL (default 0.01) of its periodic "
-       "state, with a checkpoint after every cycle; --resume continues from "
-       "the newest checkpoint.",
+       "state, with a checkpoint after every cycle; runs into a directory "
+       "also write one every 30 minutes of wall time (--checkpoint-minutes); "
+       "--resume continues from the newest checkpoint.",
        {{"--until-periodic",
          "[TOL]",
          "run cycle by cycle until every RCR outlet is within TOL (a "
@@ -47,7 +49,11 @@ namespace kessel::apps
         {"--max-cycles", "N", "cycle limit of a run until periodic (500)"},
         {"--output", "DIR", "the results directory (0D, 1D)"},
         {"--vtu", "", "1D: also VTU/PVD fields for ParaView"},
-        {"--resume", "", "continue from the newest checkpoint"}},
+        {"--resume", "", "continue from the newest checkpoint"},
+        {"--checkpoint-minutes",
+         "M",
+         "0D/1D into --output DIR: a checkpoint whenever M minutes of wall "
+         "time have passed (default 30; 0: only at cycle ends)"}},
        &run_command},
       {"periodicity",
        "periodicity of outlet histories from any code",
@@ -132,14 +138,21 @@ namespace kessel::apps
        "geometry -> 1D -> mapped initial condition -> 3D until periodic -> "
        "report",
        {"kessel pipeline FILE.prm [--initial-condition "
-        "zero|steady|1d|zero+newton|steady+newton|1d+newton|compare]"},
+        "zero|steady|1d|zero+newton|steady+newton|1d+newton|compare] "
+        "[--resume]"},
        "Meshes the geometry, builds the centreline's 1D model and runs it "
        "to its periodic state, maps it onto the mesh and runs 3D until "
        "periodic, for one start or all six (compare); report/ with "
-       "convergence.csv, cycles.csv, stages.csv, summary.md and plots.",
+       "convergence.csv, cycles.csv, stages.csv, summary.md and plots. "
+       "Each start's <start>/stage.json records its state for --resume.",
        {{"--initial-condition",
          "START",
-         "the 3D run's start (default: Pipeline/Initial condition)"}},
+         "the 3D run's start (default: Pipeline/Initial condition)"},
+        {"--resume",
+         "",
+         "continue an interrupted pipeline: finished starts whose outputs "
+         "are intact are not recomputed, a 3D run continues from its newest "
+         "checkpoint, a finished or checkpointed 1D stage is reused"}},
        &pipeline_command},
       {"convert",
        "an svMultiPhysics fluid case as a Kessel parameter file",

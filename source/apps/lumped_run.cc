@@ -1,4 +1,5 @@
 #include <deal.II/base/exceptions.h>
+#include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
 #include <kessel/apps/lumped_run.h>
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 namespace kessel::apps
@@ -48,8 +50,8 @@ namespace kessel::apps
       log << s.str();
     }
 
-    /// What a 0D run until periodic needs to continue after a cycle: the
-    /// simulator's snapshot and the samples its periodicity monitor saw.
+    /// What a 0D run needs to continue: the simulator's snapshot and the
+    /// samples its periodicity monitor saw.
     struct Checkpoint
     {
       lumped::Snapshot                 snapshot;
@@ -62,19 +64,22 @@ namespace kessel::apps
       serialize(Archive &archive, const unsigned int)
       {
         auto    &r = snapshot.results;
+        auto    &c = snapshot.cycle;
         archive &snapshot.step &snapshot.state.y &snapshot.state.ydot &r
           .times &r.y &r.ydot &r.n_time_steps &r.total_newton_iterations &r
-          .max_newton_iterations &times &flows &pressures &outlets;
+          .max_newton_iterations &c.times &c.y &c.ydot &snapshot
+          .counter &times &flows &pressures            &outlets;
       }
     };
 
     /**
      * Runs @p model; with a positive @p tolerance cycle by cycle (at most
      * @p maximum_cycles) until a periodicity::Monitor on its RCR outlets
-     * says every outlet is periodic, reporting that to @p log. Running until
-     * periodic with a @p checkpoint_directory writes a checkpoint there at
-     * every cycle end (the newest two are kept); @p resume continues from
-     * the newest one.
+     * says every outlet is periodic, reporting that to @p log. With a
+     * @p checkpoint_directory, checkpoints go there (the newest two kept)
+     * at every cycle end of a run until periodic and, in any run, whenever
+     * @p checkpoint_minutes of wall time have passed since the start or the
+     * last one; @p resume continues from the newest one.
      */
     lumped::Results
     run_model(lumped::Model                          &model,
@@ -84,13 +89,15 @@ namespace kessel::apps
               std::ostream                           &log,
               std::unique_ptr<periodicity::Analysis> &analysis,
               const std::string                      &checkpoint_directory = "",
-              const bool                              resume = false)
+              const bool                              resume = false,
+              const double                            checkpoint_minutes = 0.)
     {
-      AssertThrow(!resume || (tolerance > 0. && !checkpoint_directory.empty()),
+      AssertThrow(!resume || !checkpoint_directory.empty(),
                   dealii::ExcMessage(
-                    "Resume: 0D runs write checkpoints only when running "
-                    "until periodic into an output directory."));
-      if (tolerance <= 0.)
+                    "Resume: 0D runs write checkpoints only into an output "
+                    "directory (--output DIR or a parameter file)."));
+      const bool until_periodic = tolerance > 0.;
+      if (!until_periodic && checkpoint_directory.empty())
         return lumped::simulate(model, start);
 
       std::vector<periodicity::Monitor::Outlet> outlets;
@@ -103,10 +110,14 @@ namespace kessel::apps
             connections.push_back(b.connection);
             names.push_back(b.name);
           }
-      periodicity::Monitor monitor(outlets, model.period, tolerance);
-      model.parameters.number_of_cardiac_cycles = maximum_cycles;
-      model.parameters.use_cycle_to_cycle_error = false;
-      const auto         &net                   = model.network;
+      std::optional<periodicity::Monitor> monitor;
+      if (until_periodic)
+        {
+          monitor.emplace(outlets, model.period, tolerance);
+          model.parameters.number_of_cardiac_cycles = maximum_cycles;
+          model.parameters.use_cycle_to_cycle_error = false;
+        }
+      const auto         &net = model.network;
       std::vector<double> flows(outlets.size()), pressures(outlets.size());
       // Every sample the monitor saw, for the checkpoints.
       Checkpoint seen;
@@ -114,7 +125,9 @@ namespace kessel::apps
       const auto add = [&](const double               t,
                            const std::vector<double> &q,
                            const std::vector<double> &p) {
-        monitor.add_sample(t, q, p);
+        if (!monitor)
+          return;
+        monitor->add_sample(t, q, p);
         if (!checkpoint_directory.empty())
           {
             seen.times.push_back(t);
@@ -140,23 +153,44 @@ namespace kessel::apps
           for (std::size_t k = 0; k < resumed->times.size(); ++k)
             add(resumed->times[k], resumed->flows[k], resumed->pressures[k]);
           log << "Resuming from " << file << ": step " << resumed->snapshot.step
-              << ", t = " << resumed->times.back() << " s\n";
+              << ", t = "
+              << resumed->snapshot.step * model.period /
+                   (model.parameters.number_of_time_pts_per_cardiac_cycle - 1)
+              << " s\n";
         }
-      const auto checkpoint = [&](const lumped::Snapshot &snapshot) {
+      else if (!checkpoint_directory.empty())
+        if (const unsigned int n =
+              base::remove_checkpoint_files(checkpoint_directory))
+          log << "Removed " << n << " checkpoint" << (n == 1 ? "" : "s")
+              << " of an earlier run in " << checkpoint_directory << '\n';
+      dealii::Timer since_checkpoint;
+      const auto    checkpoint = [&](const lumped::Snapshot &snapshot) {
+        since_checkpoint.restart();
         seen.snapshot = snapshot;
         base::write_checkpoint_file(checkpoint_directory,
                                     snapshot.step,
                                     base::serialise(seen),
                                     2);
       };
+      // At every cycle end of a run until periodic, and by wall time.
+      const auto due = [&](const bool cycle_end) {
+        return (until_periodic && cycle_end) ||
+               (checkpoint_minutes > 0. &&
+                since_checkpoint.wall_time() >= 60. * checkpoint_minutes);
+      };
 
       auto results = lumped::simulate(
         model,
         start,
-        [&](unsigned int, const lumped::State &) {
-          return !monitor.cycle_completed();
-        },
+        until_periodic ?
+          std::function<bool(unsigned int, const lumped::State &)>(
+            [&](unsigned int, const lumped::State &) {
+              return !monitor->cycle_completed();
+            }) :
+          std::function<bool(unsigned int, const lumped::State &)>(),
         [&](const double t, const lumped::State &state) {
+          if (!monitor)
+            return;
           for (std::size_t i = 0; i < connections.size(); ++i)
             {
               flows[i]     = state.y[net.flow_index(connections[i])];
@@ -167,8 +201,11 @@ namespace kessel::apps
         checkpoint_directory.empty() ?
           std::function<void(const lumped::Snapshot &)>() :
           checkpoint,
-        resumed ? &resumed->snapshot : nullptr);
-      analysis = std::make_unique<periodicity::Analysis>(monitor.analysis());
+        resumed ? &resumed->snapshot : nullptr,
+        due);
+      if (!monitor)
+        return results;
+      analysis = std::make_unique<periodicity::Analysis>(monitor->analysis());
       periodicity::print_periodicity_report(*analysis, log);
       if (analysis->converged)
         log << "Periodic after " << results.n_cycles << " cardiac cycles\n";
@@ -220,6 +257,15 @@ namespace kessel::apps
                       "500",
                       dealii::Patterns::Integer(1),
                       "Upper limit on the cycles of a run until periodic.");
+    prm.declare_entry("Wall time between checkpoints",
+                      "30",
+                      dealii::Patterns::Double(0.),
+                      "Write a checkpoint into the Output directory whenever "
+                      "this many minutes [min] of wall time have passed since "
+                      "the start or the last one (0: never by time; a run "
+                      "until periodic also writes one at every cycle end); "
+                      "runs shorter than that write none. `kessel run "
+                      "FILE.prm --resume` continues from the newest.");
     prm.declare_entry("Consistent start",
                       "false",
                       dealii::Patterns::Bool(),
@@ -272,7 +318,8 @@ namespace kessel::apps
     until_periodic_tolerance = prm.get_bool("Run until periodic") ?
                                  prm.get_double("Periodicity tolerance") :
                                  0.;
-    maximum_cycles = prm.get_integer("Maximum number of cardiac cycles");
+    maximum_cycles     = prm.get_integer("Maximum number of cardiac cycles");
+    checkpoint_minutes = prm.get_double("Wall time between checkpoints");
     prm.leave_subsection();
 
     prm.enter_subsection("Verification");
@@ -311,8 +358,9 @@ namespace kessel::apps
                 maximum_cycles,
                 log,
                 analysis,
-                until_periodic_tolerance > 0. ? output_directory : "",
-                resume);
+                output_directory,
+                resume,
+                checkpoint_minutes);
     print_summary(*model, results, log);
 
     if (!used_parameters.empty())
@@ -378,7 +426,8 @@ namespace kessel::apps
               const double       until_periodic_tolerance,
               const unsigned int maximum_cycles,
               const std::string &output_directory,
-              const bool         resume)
+              const bool         resume,
+              const double       checkpoint_minutes)
   {
     if (!output_directory.empty())
       {
@@ -391,6 +440,7 @@ namespace kessel::apps
         run.until_periodic_tolerance = until_periodic_tolerance;
         run.maximum_cycles           = maximum_cycles;
         run.resume                   = resume;
+        run.checkpoint_minutes       = checkpoint_minutes;
         return run.run(log);
       }
     AssertThrow(!resume,

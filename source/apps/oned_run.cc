@@ -11,14 +11,16 @@ namespace kessel::apps
              const unsigned int maximum_cycles,
              const bool         write_vtu,
              std::ostream      &log,
-             const bool         resume)
+             const bool         resume,
+             const double       checkpoint_minutes)
   {
     const auto       model = oned::read_svoned(input);
     oned::RunOptions options;
     options.until_periodic_tolerance = until_periodic_tolerance;
     options.maximum_cycles           = maximum_cycles;
     options.write_vtu                = write_vtu;
-    options.checkpoints              = until_periodic_tolerance > 0.;
+    options.checkpoints              = true;
+    options.checkpoint_minutes       = checkpoint_minutes;
     options.resume                   = resume;
     options.output_directory =
       output_directory.empty() ? "." : output_directory;

@@ -3,9 +3,11 @@
 
 #include <kessel/apps/commands.h>
 #include <kessel/apps/pipeline.h>
+#include <kessel/apps/pipeline_stages.h>
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
 #include <kessel/initial/oned_start.h>
@@ -67,6 +69,80 @@ namespace kessel::apps
 
   namespace
   {
+    struct Result
+    {
+      std::string           condition;
+      ThreeDRun::Statistics statistics;
+      double                wall = 0.;
+    };
+
+    /// What `--resume` does with one start.
+    enum class ResumeAction
+    {
+      /// Run it from the start (no record, other parameters, outputs lost).
+      anew,
+      /// Finished with intact outputs: its record fills @p result.
+      skip,
+      /// The 3D run continues from its newest checkpoint.
+      checkpoint,
+      /// No 3D checkpoint yet: the 1D stage's record or checkpoint is used.
+      stages
+    };
+
+    /// Decides on rank 0 from the start's stage.json, outputs and
+    /// checkpoints in @p directory, says why on @p print; collective.
+    ResumeAction
+    resume_action(const std::string &directory,
+                  const std::string &parameters,
+                  Result            &result,
+                  std::ostream      &print)
+    {
+      int action = static_cast<int>(ResumeAction::anew);
+      base::on_root(MPI_COMM_WORLD, [&]() {
+        std::string reason;
+        const auto  record = read_stage_record(directory, reason);
+        print << "=== resume: ";
+        if (!record)
+          print << reason << ": this start runs from the beginning ===\n";
+        else if (record->parameters != parameters)
+          print << "the parameters of " << directory
+                << " changed since its run: it runs anew ===\n";
+        else if (record->done)
+          {
+            const std::string changed =
+              changed_stage_outputs(directory, *record);
+            if (changed.empty())
+              {
+                action            = static_cast<int>(ResumeAction::skip);
+                result.statistics = record->statistics;
+                result.wall       = record->wall;
+                print << directory
+                      << " finished and its outputs are intact: not "
+                         "recomputed ===\n";
+              }
+            else
+              print << directory << " finished, but " << changed
+                    << " since: it runs anew ===\n";
+          }
+        else if (base::count_readable_checkpoint_files(directory) > 0)
+          {
+            action = static_cast<int>(ResumeAction::checkpoint);
+            print << directory
+                  << " was interrupted: its 3D run continues from its "
+                     "newest checkpoint ===\n";
+          }
+        else
+          {
+            action = static_cast<int>(ResumeAction::stages);
+            print << directory
+                  << " was interrupted before its first 3D checkpoint: "
+                     "a finished or checkpointed 1D stage is reused ===\n";
+          }
+      });
+      return static_cast<ResumeAction>(
+        dealii::Utilities::MPI::broadcast(MPI_COMM_WORLD, action, 0));
+    }
+
     int
     run_pipeline(const std::vector<std::string> &arguments, std::ostream &log);
     int
@@ -115,6 +191,7 @@ namespace kessel::apps
                                      "pipeline --help)"));
       const std::string        filename = a.positional[0];
       std::string              choice   = a.get("--initial-condition");
+      const bool               resume   = a.has("--resume");
       dealii::ParameterHandler prm;
       read_parameter_file(filename, prm);
       prm.enter_subsection("Pipeline");
@@ -147,12 +224,6 @@ namespace kessel::apps
       std::ofstream devnull;
       std::ostream &print = root ? log : devnull;
 
-      struct Result
-      {
-        std::string           condition;
-        ThreeDRun::Statistics statistics;
-        double                wall = 0.;
-      };
       // Its results and report must be writable before any stage runs.
       base::on_root(MPI_COMM_WORLD, [&]() {
         base::prepare_output_directory(base_directory + "/report");
@@ -190,13 +261,39 @@ namespace kessel::apps
           prm.leave_subsection();
           this_run.parameter_file  = filename;
           this_run.used_parameters = base::parameter_text(prm);
-          Result        result;
-          dealii::Timer timer;
+          Result result;
           result.condition = condition;
+          StageRecord record;
+          record.condition  = condition;
+          record.parameters = base::fingerprint(this_run.used_parameters);
+          // --resume: what this start has done already (decided on rank 0).
+          const ResumeAction action = resume ?
+                                        resume_action(this_run.output_directory,
+                                                      record.parameters,
+                                                      result,
+                                                      print) :
+                                        ResumeAction::anew;
+          if (action == ResumeAction::skip)
+            {
+              results.push_back(std::move(result));
+              continue;
+            }
+          this_run.resume        = action == ResumeAction::checkpoint;
+          this_run.resume_stages = action == ResumeAction::stages;
+          base::on_root(MPI_COMM_WORLD, [&]() {
+            write_stage_record(this_run.output_directory, record);
+          });
+          dealii::Timer timer;
           AssertThrow(this_run.run(print, &result.statistics) == 0,
                       dealii::ExcMessage("kessel pipeline: the " + condition +
                                          " run failed."));
           result.wall = timer.wall_time();
+          base::on_root(MPI_COMM_WORLD, [&]() {
+            record.done       = true;
+            record.wall       = result.wall;
+            record.statistics = result.statistics;
+            write_stage_record(this_run.output_directory, record);
+          });
           // The starts left, at the mean wall time of those done.
           const std::size_t left = conditions.size() - index - 1;
           print << "=== " << condition << ": "

@@ -122,11 +122,11 @@ namespace kessel::apps
     const std::string &input            = files[0];
     const bool         parameter_file   = ends_with(input, ".prm");
     const bool         xml              = ends_with(input, ".xml");
-    if (resume && !parameter_file && !xml &&
-        !(tolerance > 0. && !output_directory.empty()))
+    const double checkpoint_minutes     = a.number("--checkpoint-minutes", 30.);
+    if (resume && !parameter_file && !xml && output_directory.empty())
       fail("kessel run: --resume continues a run of a parameter file "
-           "(FILE.prm, solver.xml) or a 0D or 1D run until periodic "
-           "(IN.json|MODEL.in --until-periodic --output DIR)");
+           "(FILE.prm, solver.xml) or a 0D or 1D run into a directory "
+           "(IN.json|MODEL.in --output DIR)");
     if (ends_with(input, ".in"))
       {
         if (files.size() != 1)
@@ -137,7 +137,8 @@ namespace kessel::apps
                           max_cycles,
                           a.has("--vtu"),
                           log,
-                          resume);
+                          resume,
+                          checkpoint_minutes);
       }
     if (parameter_file || xml)
       {
@@ -154,6 +155,7 @@ namespace kessel::apps
                        tolerance,
                        max_cycles,
                        output_directory,
-                       resume);
+                       resume,
+                       checkpoint_minutes);
   }
 } // namespace kessel::apps

@@ -3,10 +3,14 @@
 
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/initial/oned_start.h>
 #include <kessel/initial/steady_start.h>
 #include <kessel/network/builtin_models.h>
+
+#include <boost/serialization/string.hpp>
+#include <boost/serialization/vector.hpp>
 
 #include <cmath>
 
@@ -14,6 +18,39 @@ namespace kessel::apps
 {
   namespace
   {
+    /// The result of the 1D stage (centreline, 1D model, periodic 1D run,
+    /// map): the nodal fields and the capacitor pressures, with the
+    /// fingerprint of the parameters that made it.
+    struct StartRecord
+    {
+      std::string         parameters;
+      std::vector<double> values, capacitors;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &parameters &values &capacitors;
+      }
+    };
+
+    bool
+    read_start_record(const std::string &filename, StartRecord &record)
+    {
+      std::string data;
+      if (!base::read_record_file(filename, data))
+        return false;
+      try
+        {
+          base::deserialise(data, record);
+          return true;
+        }
+      catch (const std::exception &)
+        {
+          return false;
+        }
+    }
+
     /// Mean of a periodic table over its period (trapezoidal rule, the
     /// table's own linear interpolation); the value of a constant one.
     double
@@ -165,9 +202,12 @@ namespace kessel::apps
     options.network.viscosity                  = flow.viscosity;
     options.network.k1 *= oned_stiffness;
     options.network.k3 *= oned_stiffness;
-    options.tolerance        = oned_tolerance;
-    options.maximum_cycles   = oned_maximum_cycles;
-    options.output_directory = output_directory + "/initial";
+    options.tolerance          = oned_tolerance;
+    options.maximum_cycles     = oned_maximum_cycles;
+    options.output_directory   = output_directory + "/initial";
+    options.checkpoint_minutes = checkpoint_minutes;
+    options.resume = resume_stages && base::count_readable_checkpoint_files(
+                                        options.output_directory) > 0;
     return options;
   }
 
@@ -253,7 +293,23 @@ namespace kessel::apps
     std::vector<double> capacitors(rcrs.size());
     base::on_root(comm, [&]() {
       const auto options = oned_start_options();
-      const auto start   = initial::compute_oned_start(
+      // The finished 1D stage of an interrupted pipeline: its record, if it
+      // is complete and of these parameters and this mesh.
+      const std::string record_file = options.output_directory + "/start.bin";
+      StartRecord       record;
+      if (resume_stages && read_start_record(record_file, record) &&
+          record.parameters == base::fingerprint(used_parameters) &&
+          record.values.size() == values.size() &&
+          record.capacitors.size() == capacitors.size())
+        {
+          log << "Initial condition: the 1D start in " << record_file
+              << " (centreline, 1D model, periodic 1D run and map done by "
+                 "the interrupted run), not recomputed\n";
+          values     = record.values;
+          capacitors = record.capacitors;
+          return;
+        }
+      const auto start = initial::compute_oned_start(
         serial, initial_centerline(log, &serial), options, log);
       AssertThrow(start.oned_periodic,
                   dealii::ExcMessage(
@@ -274,6 +330,12 @@ namespace kessel::apps
                                          name + "'."));
           capacitors[k++] = p->second;
         }
+      record.parameters = base::fingerprint(used_parameters);
+      record.values     = values;
+      record.capacitors = capacitors;
+      base::write_record_file(record_file, base::serialise(record));
+      // The record replaces the 1D run's checkpoints.
+      base::remove_checkpoint_files(options.output_directory);
     });
     MPI_Bcast(values.data(), values.size(), MPI_DOUBLE, 0, comm);
     MPI_Bcast(capacitors.data(), capacitors.size(), MPI_DOUBLE, 0, comm);

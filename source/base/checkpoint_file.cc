@@ -4,10 +4,13 @@
 #include <kessel/base/checkpoint_file.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 #include <regex>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -35,7 +38,99 @@ namespace kessel::base
       std::sort(found.begin(), found.end());
       return found;
     }
+
+    /// The data between the marks of @p text; throws if it is not whole.
+    std::string
+    unwrap(const std::string &text)
+    {
+      AssertThrow(text.compare(0, head_mark.size(), head_mark) == 0,
+                  dealii::ExcMessage("not a Kessel checkpoint"));
+      std::size_t       used = 0;
+      const std::size_t size = std::stoul(text.substr(head_mark.size()), &used);
+      const std::size_t start = head_mark.size() + used + 1;
+      AssertThrow(start + size + end_mark.size() == text.size() &&
+                    text.compare(start + size, end_mark.size(), end_mark) == 0,
+                  dealii::ExcMessage("the file is incomplete"));
+      return text.substr(start, size);
+    }
+
+    std::string
+    read_whole(const std::string &filename)
+    {
+      std::ifstream in(filename, std::ios::binary);
+      AssertThrow(in, dealii::ExcMessage("cannot open " + filename));
+      return std::string((std::istreambuf_iterator<char>(in)),
+                         std::istreambuf_iterator<char>());
+    }
   } // namespace
+
+
+
+  void
+  write_record_file(const std::string &filename, const std::string &data)
+  {
+    AtomicFile file(filename);
+    file.stream() << head_mark << data.size() << '\n' << data << end_mark;
+    file.commit();
+  }
+
+
+
+  bool
+  read_record_file(const std::string &filename, std::string &data)
+  {
+    if (!std::filesystem::is_regular_file(filename))
+      return false;
+    try
+      {
+        data = unwrap(read_whole(filename));
+        return true;
+      }
+    catch (const std::exception &)
+      {
+        return false;
+      }
+  }
+
+
+
+  unsigned int
+  count_readable_checkpoint_files(const std::string &directory)
+  {
+    unsigned int n = 0;
+    std::string  data;
+    for (const auto &[step, path] : checkpoints(directory))
+      n += read_record_file(path, data);
+    return n;
+  }
+
+
+
+  std::string
+  fingerprint(const std::string &text)
+  {
+    // FNV-1a, 64 bit: stable across compilers and runs (std::hash is not).
+    std::uint64_t h = 14695981039346656037ull;
+    for (const unsigned char c : text)
+      {
+        h ^= c;
+        h *= 1099511628211ull;
+      }
+    std::ostringstream s;
+    s << std::hex << std::setw(16) << std::setfill('0') << h;
+    return s.str();
+  }
+
+
+
+  std::string
+  file_fingerprint(const std::string &filename)
+  {
+    if (!std::filesystem::is_regular_file(filename))
+      return "missing";
+    return std::to_string(std::filesystem::file_size(filename)) + ":" +
+           fingerprint(read_whole(filename));
+  }
 
 
 
@@ -47,11 +142,7 @@ namespace kessel::base
   {
     const std::string filename =
       directory + "/checkpoint-" + std::to_string(step) + ".bin";
-    {
-      AtomicFile file(filename);
-      file.stream() << head_mark << data.size() << '\n' << data << end_mark;
-      file.commit();
-    }
+    write_record_file(filename, data);
     auto existing = checkpoints(directory);
     while (existing.size() > std::max(1u, keep))
       {
@@ -88,27 +179,14 @@ namespace kessel::base
         "' (runs write them there: 3D runs every Checkpoint/Wall time "
         "between checkpoints (30 min by default) and Steps between "
         "checkpoints, at the end of every cycle of a run until periodic "
-        "and when a step fails for good; 0D and 1D runs until periodic at "
-        "the end of every cycle)."));
+        "and when a step fails for good; 0D and 1D runs into an output "
+        "directory every 30 minutes of wall time (--checkpoint-minutes) "
+        "and, until periodic, at the end of every cycle)."));
     for (auto it = found.rbegin(); it != found.rend(); ++it)
       {
         try
           {
-            std::ifstream in(it->second, std::ios::binary);
-            std::string   text((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
-            AssertThrow(text.compare(0, head_mark.size(), head_mark) == 0,
-                        dealii::ExcMessage("not a Kessel checkpoint"));
-            std::size_t       used = 0;
-            const std::size_t size =
-              std::stoul(text.substr(head_mark.size()), &used);
-            const std::size_t start = head_mark.size() + used + 1;
-            AssertThrow(start + size + end_mark.size() == text.size() &&
-                          text.compare(start + size,
-                                       end_mark.size(),
-                                       end_mark) == 0,
-                        dealii::ExcMessage("the file is incomplete"));
-            load(text.substr(start, size));
+            load(unwrap(read_whole(it->second)));
             return it->second;
           }
         catch (const std::exception &)

@@ -39,6 +39,9 @@ namespace kessel::initial
     run.until_periodic_tolerance = options.tolerance;
     run.maximum_cycles           = options.maximum_cycles;
     run.output_directory         = options.output_directory;
+    run.checkpoints              = true;
+    run.checkpoint_minutes       = options.checkpoint_minutes;
+    run.resume                   = options.resume;
     log << "1D model: " << model.segments.size() << " segments from the "
         << "centreline, run until periodic (tolerance "
         << options.tolerance * 100. << " %)\n";

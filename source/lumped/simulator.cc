@@ -53,7 +53,8 @@ namespace kessel::lumped
     const std::function<bool(unsigned int, const State &)> &cycle_callback,
     const std::function<void(double, const State &)>       &step_callback,
     const std::function<void(const Snapshot &)>            &checkpoint,
-    const Snapshot                                         *resume)
+    const Snapshot                                         *resume,
+    const std::function<bool(bool)>                        &checkpoint_due)
   {
     const SimulationParameters &p       = model.parameters;
     Network                    &network = model.network;
@@ -148,8 +149,7 @@ namespace kessel::lumped
     unsigned int first   = 1;
     if (resume)
       {
-        AssertThrow(resume->step % steps_per_cycle == 0 &&
-                      resume->step < n_steps &&
+        AssertThrow(resume->step < n_steps &&
                       resume->state.y.size() == state.y.size(),
                     dealii::ExcMessage(
                       "The checkpoint does not belong to this model and "
@@ -163,11 +163,9 @@ namespace kessel::lumped
           resume->results.total_newton_iterations;
         results.max_newton_iterations = resume->results.max_newton_iterations;
         first                         = resume->step + 1;
-        // The buffers as they were at that cycle end.
-        if (p.output_all_cycles)
-          counter = resume->step % p.output_interval;
-        else
-          store(resume->step);
+        // The buffers as they were at that step.
+        cycle   = resume->cycle;
+        counter = resume->counter;
       }
     else
       {
@@ -192,7 +190,16 @@ namespace kessel::lumped
             counter = 0;
           }
         if (!cycle_end)
-          continue;
+          {
+            if (checkpoint && checkpoint_due && i + 1 < n_steps &&
+                checkpoint_due(false))
+              {
+                // No fresh Newton matrix here (as at cycle ends): the
+                // run's numbers must not depend on the clock.
+                checkpoint(Snapshot{i, state, results, cycle, counter});
+              }
+            continue;
+          }
         if (!p.output_all_cycles)
           {
             // Times of the last cycle restart at 0, as in svZeroDSolver.
@@ -213,12 +220,16 @@ namespace kessel::lumped
             results.n_cycles = i / steps_per_cycle;
             break;
           }
-        if (checkpoint && i + 1 < n_steps)
+        if (checkpoint && i + 1 < n_steps &&
+            (!checkpoint_due || checkpoint_due(true)))
           {
-            checkpoint(Snapshot{i, state, results});
+            checkpoint(Snapshot{i, state, results, cycle, counter});
             // A restarted run starts with a fresh Newton matrix: so does
-            // this one, so that both take the same iterates.
-            integrator.refresh_jacobian();
+            // this one, so that both take the same iterates; only where
+            // every run checkpoints (the cycle ends of a run until
+            // periodic), so that no run's numbers depend on the clock.
+            if (!checkpoint_due || cycle_callback)
+              integrator.refresh_jacobian();
           }
       }
     return results;

@@ -193,9 +193,6 @@ namespace kessel::oned
     unsigned int first = 1;
     if (options.resume)
       {
-        AssertThrow(until_periodic,
-                    dealii::ExcMessage("Resume: 1D runs write checkpoints "
-                                       "only when running until periodic."));
         Checkpoint        c;
         const std::string file = base::read_latest_checkpoint_file(
           options.output_directory,
@@ -228,7 +225,8 @@ namespace kessel::oned
                   qr.push_back(outlet_values[t][2 * i]);
                   pr.push_back(outlet_values[t][2 * i + 1]);
                 }
-            monitor->add_sample(c.times[t], qr, pr);
+            if (monitor)
+              monitor->add_sample(c.times[t], qr, pr);
           }
         summary.n_steps                 = c.step;
         summary.n_cycles                = c.n_cycles;
@@ -240,10 +238,21 @@ namespace kessel::oned
       }
     else
       {
+        // A new run: an earlier run's checkpoints here would be resumed
+        // instead of this one's.
+        if (options.checkpoints)
+          if (const unsigned int n =
+                base::remove_checkpoint_files(options.output_directory))
+            log << "Removed " << n << " checkpoint" << (n == 1 ? "" : "s")
+                << " of an earlier run in " << options.output_directory << '\n';
         record(0.);
         saved.push_back(state.y);
       }
-    const auto checkpoint = [&](const unsigned int step) {
+    // Checkpoints by wall time too: mid-cycle, the saved states of the
+    // cycle under way are part of them.
+    dealii::Timer since_checkpoint;
+    const auto    checkpoint = [&](const unsigned int step) {
+      since_checkpoint.restart();
       Checkpoint c;
       c.step          = step;
       c.n_cycles      = summary.n_cycles;
@@ -310,6 +319,16 @@ namespace kessel::oned
               }
             else if (i % model.options.steps_between_saves == 0)
               saved.push_back(state.y);
+            if (options.checkpoints && options.checkpoint_minutes > 0. &&
+                i < n_steps &&
+                since_checkpoint.wall_time() >=
+                  60. * options.checkpoint_minutes &&
+                (!until_periodic || i % steps_per_cycle != 0))
+              // Without a fresh Newton matrix (unlike at cycle ends), so
+              // that the run's numbers do not depend on when the clock
+              // said so; a run resumed from here starts with a fresh one
+              // and takes iterates that differ within the Newton tolerance.
+              checkpoint(i);
           }
       }
     catch (...)

@@ -48,4 +48,35 @@ for f in outlets.csv periodicity.csv; do
 done
 grep -q "$cycles" resume.log ||
   { echo "FAIL: not $cycles after the resume"; failures=$((failures + 1)); }
+
+# Checkpoints by wall time in a run of a fixed length (the file's 640
+# steps, about 20 s): none with the default 30 minutes; with 0.05 min
+# (3 s) one in the middle of the cycle, killed after it and resumed. The
+# resumed run starts with a fresh simplified-Newton matrix (the
+# uninterrupted one does not refactorise at a checkpoint by time, so that
+# its numbers do not depend on the clock): outlets.csv within 1e-8
+# (measured: 7e-12 of each column's largest value).
+"$kessel" run "$model" --output fixed-reference > fixed-ref.log 2>&1 || { tail fixed-ref.log; exit 1; }
+if ls fixed-reference/checkpoint-*.bin > /dev/null 2>&1; then
+  echo "FAIL: a run shorter than 30 minutes wrote a checkpoint"; failures=$((failures + 1))
+fi
+"$kessel" run "$model" --output fixed --checkpoint-minutes 0.05 > fixed.log 2>&1 &
+kill_at_checkpoint fixed $! 60
+step=$checkpoint_step
+if [ -z "$step" ] || [ -f fixed/outlets.csv ]; then
+  echo "FAIL: no checkpoint by wall time before the end"; failures=$((failures + 1))
+else
+  "$kessel" run "$model" --output fixed --checkpoint-minutes 0.05 --resume > fixed-resume.log 2>&1 ||
+    { echo "FAIL: the resumed fixed-length run failed"; tail fixed-resume.log; exit 1; }
+  echo "killed after the wall-time checkpoint of step $step of 640"
+  if sh "$source_dir/tests/cli/compare_csv.sh" fixed-reference/outlets.csv fixed/outlets.csv 1e-8; then
+    echo "ok: outlets.csv of the fixed-length run equals the uninterrupted one's within 1e-8"
+  else
+    echo "FAIL: outlets.csv of the fixed-length run"; failures=$((failures + 1))
+  fi
+  n=$(ls fixed-reference/*.dat | wc -l)
+  m=$(ls fixed/*.dat | wc -l)
+  [ "$n" -eq "$m" ] && [ "$n" -gt 0 ] && echo "ok: the resumed run wrote all $n .dat files" ||
+    { echo "FAIL: $m .dat files, not $n"; failures=$((failures + 1)); }
+fi
 exit $failures

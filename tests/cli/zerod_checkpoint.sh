@@ -77,4 +77,34 @@ if run empty --resume > empty.log 2>&1; then
 else
   echo "ok: no checkpoint: $(grep -io "no .*checkpoint[^.]*" empty.log | head -1)"
 fi
+
+# Checkpoints by wall time in a run of a fixed length (150 cycles, about
+# 4 s, last-cycle output): none with the default 30 minutes; with 0.01 min
+# (0.6 s) one (mostly within a cycle), killed after it and resumed. The
+# resumed run starts with a fresh simplified-Newton matrix (the
+# uninterrupted run does not refactorise at a checkpoint by time, so that
+# its numbers do not depend on the clock): equal within 1e-8 (measured:
+# 3e-10 relative).
+sed -e 's/"number_of_cardiac_cycles": [0-9]*/"number_of_cardiac_cycles": 150/' model.json > fixed.json
+"$kessel" run fixed.json --output fixed-reference > fixed-ref.log 2>&1 || { tail fixed-ref.log; exit 1; }
+if ls fixed-reference/checkpoint-*.bin > /dev/null 2>&1; then
+  echo "FAIL: a run shorter than 30 minutes wrote a checkpoint"; failures=$((failures + 1))
+fi
+"$kessel" run fixed.json --output fixed --checkpoint-minutes 0.01 > fixed.log 2>&1 &
+kill_at_checkpoint fixed $! 60
+step=$checkpoint_step
+if [ -z "$step" ] || [ -f fixed/zerod.csv ]; then
+  echo "FAIL: no checkpoint by wall time before the end"; failures=$((failures + 1))
+else
+  "$kessel" run fixed.json --output fixed --checkpoint-minutes 0.01 --resume > fixed-resume.log 2>&1 ||
+    { echo "FAIL: the resumed fixed-length run failed"; tail fixed-resume.log; exit 1; }
+  echo "killed after the wall-time checkpoint of step $step (step $((step % per_cycle)) of a $per_cycle-step cycle)"
+  for f in zerod.csv outlets.csv; do
+    if sh "$source_dir/tests/cli/compare_csv.sh" "fixed-reference/$f" "fixed/$f" 1e-8; then
+      echo "ok: $f of the fixed-length run equals the uninterrupted one's within 1e-8"
+    else
+      echo "FAIL: $f of the fixed-length run"; failures=$((failures + 1))
+    fi
+  done
+fi
 exit $failures

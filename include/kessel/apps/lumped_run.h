@@ -38,9 +38,12 @@ namespace kessel::apps
     /// Run cycle by cycle until every RCR outlet is periodic (0: off).
     double       until_periodic_tolerance = 0.;
     unsigned int maximum_cycles           = 500;
-    /// Continue a run until periodic from its newest checkpoint in the
-    /// output directory (`kessel run FILE.prm --resume`).
+    /// Continue a run from its newest checkpoint in the output directory
+    /// (`kessel run FILE.prm --resume`).
     bool resume = false;
+    /// Wall time between checkpoints (minutes; 0: only at the cycle ends of
+    /// a run until periodic).
+    double checkpoint_minutes = 30.;
 
     std::string              reference_file;
     std::vector<std::string> reference_columns;
@@ -55,8 +58,9 @@ namespace kessel::apps
    * outlet is within TOL of its periodic state. Returns the exit code.
    * With @p output_directory instead of OUT.csv (`--output DIR`), the results
    * go there as for a parameter file (zerod.csv, outlets.csv,
-   * periodicity.csv), a run until periodic checkpoints there at every cycle
-   * end, and @p resume (`--resume`) continues from the newest checkpoint.
+   * periodicity.csv), checkpoints too (at every cycle end of a run until
+   * periodic, and every @p checkpoint_minutes of wall time), and @p resume
+   * (`--resume`) continues from the newest checkpoint.
    */
   int
   run_svzerod(const std::string &input,
@@ -65,7 +69,8 @@ namespace kessel::apps
               const double       until_periodic_tolerance = 0.,
               const unsigned int maximum_cycles           = 500,
               const std::string &output_directory         = "",
-              const bool         resume                   = false);
+              const bool         resume                   = false,
+              const double       checkpoint_minutes       = 30.);
 } // namespace kessel::apps
 
 #endif

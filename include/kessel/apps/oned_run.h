@@ -10,7 +10,8 @@ namespace kessel::apps
    * `kessel run MODEL.in [--until-periodic [TOL]] [--max-cycles N]
    * [--output DIR]`: an svOneDSolver input, with svOneDSolver's text output
    * and Kessel's outlet history in DIR (default: the working directory).
-   * Running until periodic, a checkpoint at the end of every cycle;
+   * Checkpoints there whenever @p checkpoint_minutes of wall time have
+   * passed (and, running until periodic, at the end of every cycle);
    * @p resume continues from the newest one in DIR.
    */
   int
@@ -20,7 +21,8 @@ namespace kessel::apps
              const unsigned int maximum_cycles,
              const bool         write_vtu,
              std::ostream      &log,
-             const bool         resume = false);
+             const bool         resume             = false,
+             const double       checkpoint_minutes = 30.);
 } // namespace kessel::apps
 
 #endif

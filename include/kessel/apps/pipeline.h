@@ -23,7 +23,11 @@ namespace kessel::apps
    * wall_time_s), cycles.csv (per condition, cycle and outlet: mean
    * pressure, asymptotic error), stages.csv (wall time per stage),
    * summary.md and PNG plots (contrib/plot_pipeline.py, if python3 with
-   * matplotlib is there).
+   * matplotlib is there). `--resume` continues an interrupted pipeline by
+   * each start's <condition>/stage.json (pipeline_stages.h): a finished
+   * start with intact outputs is taken from its record, an interrupted 3D
+   * run continues from its newest checkpoint, an interrupted 1D stage from
+   * the 1D run's checkpoint or its finished initial/start.bin.
    */
   int
   pipeline_command(const std::vector<std::string> &arguments,

@@ -152,6 +152,11 @@ namespace kessel::apps
     double checkpoint_minutes = 30.;
     /// Continue from the newest checkpoint instead of the initial condition.
     bool resume = false;
+    /// `kessel pipeline --resume` of a start without a 3D checkpoint: the
+    /// 1d initial condition recorded in <Output directory>/initial/start.bin
+    /// by an earlier run with the same parameters is used as it is, and an
+    /// unfinished 1D run continues from its newest checkpoint.
+    bool resume_stages = false;
     /// Initial condition: zero, steady or 1d.
     std::string  initial_condition = "zero";
     std::string  centerline_file;

@@ -24,6 +24,29 @@ namespace kessel::base
                         const std::string  &data,
                         const unsigned int  keep);
 
+  /// Writes @p data to @p filename between the same marks and in the same
+  /// safe way as a checkpoint (a finished stage's record).
+  void
+  write_record_file(const std::string &filename, const std::string &data);
+
+  /// The data of a file write_record_file() wrote; false if the file is
+  /// missing or not complete.
+  bool
+  read_record_file(const std::string &filename, std::string &data);
+
+  /// How many checkpoint-<step>.bin files of @p directory are complete.
+  unsigned int
+  count_readable_checkpoint_files(const std::string &directory);
+
+  /// A 64-bit FNV-1a hash of @p text in hex (stable across builds), to
+  /// tell whether a stage's parameters or outputs changed.
+  std::string
+  fingerprint(const std::string &text);
+
+  /// "<bytes>:<fingerprint>" of a file's content; "missing" without it.
+  std::string
+  file_fingerprint(const std::string &filename);
+
   /// Removes every checkpoint-<step>.bin of @p directory (a new run's
   /// start: an earlier run's checkpoints would be resumed instead of its
   /// own); returns how many there were.

@@ -26,6 +26,11 @@ namespace kessel::initial
     /// Where the 1D run writes its results (svOneDSolver .dat files,
     /// outlets.csv, periodicity.csv) and the map (map.vtu).
     std::string output_directory;
+    /// The 1D run's checkpoints there: at every cycle end and every this
+    /// many minutes of wall time (0: cycle ends only); @p resume continues
+    /// from the newest.
+    double checkpoint_minutes = 30.;
+    bool   resume             = false;
   };
 
   /// The 1D solution mapped onto a 3D mesh.

@@ -31,11 +31,15 @@ namespace kessel::lumped
    */
   struct Snapshot
   {
-    /// Steps taken so far, a whole number of cycles.
+    /// Steps taken so far.
     unsigned int step = 0;
     State        state;
     /// What the run had stored (all cycles, or the last completed one).
     Results results;
+    /// With last-cycle output, the stored states of the cycle under way;
+    /// and the steps since the last stored one.
+    Results      cycle;
+    unsigned int counter = 0;
   };
 
   /// How the transient run starts.
@@ -64,7 +68,9 @@ namespace kessel::lumped
    * @p step_callback, if given, sees the start state and the state after
    * every step with its time.
    * @p checkpoint, if given, receives a Snapshot at the end of every cycle
-   * after which the run goes on. With @p resume, the run starts as usual
+   * after which the run goes on; with @p checkpoint_due, after every step
+   * (the argument: whether it ends a cycle) at which that returns true
+   * instead (checkpoints by wall time). With @p resume, the run starts as usual
    * (steady start, blocks' start state), then continues from the snapshot;
    * the step callback does not see the steps the snapshot holds.
    */
@@ -75,7 +81,8 @@ namespace kessel::lumped
     const std::function<bool(unsigned int, const State &)> &cycle_callback = {},
     const std::function<void(double, const State &)>       &step_callback  = {},
     const std::function<void(const Snapshot &)>            &checkpoint     = {},
-    const Snapshot                                         *resume = nullptr);
+    const Snapshot                                         *resume = nullptr,
+    const std::function<bool(bool)> &checkpoint_due                = {});
 } // namespace kessel::lumped
 
 #endif

@@ -28,9 +28,13 @@ namespace kessel::oned
     std::string output_directory = ".";
     /// Also write VTU files of the saved states and a PVD (for ParaView).
     bool write_vtu = false;
-    /// Running until periodic: write checkpoint-<step>.bin into the output
-    /// directory at the end of every cycle (the newest two are kept).
+    /// Write checkpoint-<step>.bin into the output directory (the newest
+    /// two are kept): at the end of every cycle of a run until periodic,
+    /// and in any run whenever checkpoint_minutes of wall time have passed
+    /// since its start or the last checkpoint.
     bool checkpoints = false;
+    /// Wall time between checkpoints (minutes; 0: only at cycle ends).
+    double checkpoint_minutes = 30.;
     /// Continue from the newest readable checkpoint there.
     bool resume = false;
   };
