@@ -4,7 +4,8 @@
 # - killed (SIGKILL) during its 1D stage, after the 1D run's checkpoint of
 #   cycle 2, and resumed: the 1D run continues from that checkpoint;
 # - killed during its 3D stage, after the 3D checkpoint of step 10, and
-#   resumed: the 3D run continues from it, the 1D stage is not repeated;
+#   resumed: the 3D run continues from it, the 1D stage is not repeated
+#   (on 1 rank, and on 2 ranks: within 1e-6 of the 1-rank run);
 # - resumed once more after it finished: nothing is recomputed (no mesh is
 #   built) and the report is rewritten the same;
 # - with the finished start's outlets.csv cut short: that start is redone;
@@ -15,6 +16,7 @@
 # usage: pipeline_resume.sh KESSEL
 set -u
 kessel=$1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -85,6 +87,23 @@ else
 fi
 grep -q "1D model:" resume2.log && fail "the 1D stage was computed again"
 same "killed in the 3D stage"
+
+# 2b. The same on 2 ranks (the decisions are rank 0's, broadcast): equal
+# to the 1-rank run within 1e-6 (round-off of the partition).
+rm -rf "$results"
+setsid mpirun -np 2 --oversubscribe "$kessel" pipeline p.prm > kill2b.log 2>&1 &
+pid=$!
+wait_for "$results/1d/checkpoint-10.bin" 120 kill2b.log
+pkill -KILL -s "$pid"
+wait "$pid" 2> /dev/null
+mpirun -np 2 --oversubscribe "$kessel" pipeline p.prm --resume > resume2b.log 2>&1 ||
+  { tail -30 resume2b.log; exit 1; }
+if grep -q "Resuming from .*1d/checkpoint-[0-9]*.bin" resume2b.log &&
+   sh "$source_dir/tests/cli/compare_csv.sh" reference/1d/outlets.csv "$results/1d/outlets.csv" 1e-6; then
+  echo "ok: killed in the 3D stage on 2 ranks, resumed on 2: outlets.csv within 1e-6 of the 1-rank run"
+else
+  fail "2 ranks: the resumed pipeline"
+fi
 
 # 3. Finished: nothing recomputed.
 cp "$results/report/cycles.csv" before.csv
