@@ -20,17 +20,20 @@ namespace kessel::apps
     network::declare_outlet_condition_entries(
       prm,
       "Every cap except the inlet, by name: `cap: RCR Rp C Rd [Pd]; cap: "
-      "RESISTANCE R [Pd]; cap: PRESSURE P` (dyn s/cm^5, cm^5/dyn, "
-      "dyn/cm^2); coupled implicitly.");
-    prm.declare_entry("Run until periodic",
-                      "false",
-                      dealii::Patterns::Bool(),
-                      "Run cycle by cycle (the period of the inflow File, a "
-                      "whole number of time steps) until every RCR outlet's "
-                      "asymptotic error (and flow cyclic error) is below "
-                      "the periodicity tolerance, instead of Number of time "
-                      "steps; the last cycle is then written as the "
-                      "periodic result (periodic_cycle.csv).");
+      "RESISTANCE R [Pd]; cap: PRESSURE P; cap: CORONARY Ra1 Ra2 Rv1 Ca Cc "
+      "PIM_FILE [P_v]` (dyn s/cm^5, cm^5/dyn, dyn/cm^2; PIM_FILE the "
+      "intramyocardial pressure table `t Pim` in s and dyn/cm^2, relative to "
+      "the parameter file, periodic); coupled implicitly.");
+    prm.declare_entry(
+      "Run until periodic",
+      "false",
+      dealii::Patterns::Bool(),
+      "Run cycle by cycle (the period of the inflow File, a "
+      "whole number of time steps) until every RCR and coronary outlet's "
+      "asymptotic error (and flow cyclic error) is below "
+      "the periodicity tolerance, instead of Number of time "
+      "steps; the last cycle is then written as the "
+      "periodic result (periodic_cycle.csv).");
     prm.declare_entry("Periodicity tolerance",
                       "0.01",
                       dealii::Patterns::Double(0., 1.),

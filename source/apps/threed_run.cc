@@ -9,6 +9,7 @@
 #include <kessel/base/interrupt.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
+#include <kessel/coupling/linear_outlet.h>
 #include <kessel/initial/outlet_shooting.h>
 #include <kessel/network/vessel_network.h>
 #include <kessel/periodicity/monitor.h>
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -35,18 +37,37 @@ namespace kessel::apps
       if (c.type == "PRESSURE")
         return std::make_shared<coupling::PressureOutlet>(
           base::TimeSeries(c.values[0]));
+      if (c.type == "CORONARY")
+        {
+          // Stepped exactly; both capacitors start at P_v (at rest).
+          const auto system =
+            periodicity::OutletModel::make_coronary(c.coronary())
+              .linear_system();
+          return std::make_shared<coupling::LinearNetworkOutlet>(
+            system, system.steady_state(0., system.sources_at(0.)));
+        }
       // The capacitor starts at the distal pressure at t = 0.
       const auto rcr = c.rcr();
       return std::make_shared<coupling::RCROutlet>(rcr,
                                                    rcr.distal_pressure_at(0.));
     }
 
-    /// One row of outlets.csv (time, then Q and p per cap).
+    /// Entries [first, last) of a history row, after its time if first > 0
+    /// (outlets.csv: time, then Q and p per cap; outlet_states.csv: time,
+    /// then the outlet models' states).
     void
-    write_row(std::ostream &out, const std::vector<double> &row)
+    write_row(std::ofstream             &out,
+              const std::vector<double> &row,
+              const std::size_t          first = 0,
+              std::size_t                last  = 0)
     {
-      for (std::size_t j = 0; j < row.size(); ++j)
-        out << (j > 0 ? "," : "") << row[j];
+      if (!out.is_open())
+        return;
+      last = last == 0 ? row.size() : std::min(last, row.size());
+      if (first > 0)
+        out << row[0] << ',';
+      for (std::size_t j = first; j < last; ++j)
+        out << (j > first ? "," : "") << row[j];
       out << std::endl;
     }
   } // namespace
@@ -196,14 +217,31 @@ namespace kessel::apps
                 outlets.push_back({c->first, c->second.rcr()});
                 monitored.push_back(k);
               }
+            else if (c != outlet_conditions.end() &&
+                     c->second.type == "CORONARY")
+              {
+                outlets.push_back({c->first,
+                                   periodicity::OutletModel::make_coronary(
+                                     c->second.coronary())});
+                monitored.push_back(k);
+              }
           }
         monitor.emplace(outlets, period, periodicity_tolerance);
         total_steps = maximum_cycles * steps_per_cycle;
-        if (outlet_acceleration == "surrogate-newton" && !outlets.empty())
+        const bool only_rcrs =
+          std::all_of(outlets.begin(), outlets.end(), [](const auto &o) {
+            return o.model.type == periodicity::OutletModel::Type::rcr;
+          });
+        if (outlet_acceleration == "surrogate-newton" && !only_rcrs)
+          print << "Warning: the surrogate-Newton outlet step acts on RCR "
+                   "outlets only; it is not applied to this model with "
+                   "coronary outlets\n";
+        if (outlet_acceleration == "surrogate-newton" && !outlets.empty() &&
+            only_rcrs)
           {
             std::vector<lumped::RCRParameters> rcr;
             for (const auto &o : outlets)
-              rcr.push_back(o.rcr);
+              rcr.push_back(o.model.rcr);
             shooting.emplace(rcr, period);
             for (const unsigned int k : monitored)
               for (const auto &[id, model] : simulation->outlets)
@@ -265,6 +303,27 @@ namespace kessel::apps
           history << ",Q_" << name << ",p_" << name;
         history << '\n' << std::setprecision(12);
       }
+    // outlet_states.csv: the outlet models' internal states (capacitor
+    // pressures) after every step, for outlets that have any; their values
+    // follow Q and p in each history row.
+    std::vector<std::pair<std::string, const coupling::OutletModel *>>
+      state_models;
+    for (const auto &name : solver.cap_names())
+      for (const auto &[id, model] : simulation->outlets)
+        if (simulation->mesh.serial.faces.at(id).name == name &&
+            !model->states().empty())
+          state_models.emplace_back(name, model.get());
+    const std::size_t n_columns = 1 + 2 * solver.cap_names().size();
+    std::ofstream     states_file;
+    if (root && !state_models.empty())
+      {
+        states_file.open(output_directory + "/outlet_states.csv");
+        states_file << "time";
+        for (const auto &[name, model] : state_models)
+          for (const auto &[state, value] : model->states())
+            states_file << ',' << state << '_' << name;
+        states_file << '\n' << std::setprecision(12);
+      }
     std::ofstream steps; // steps.csv: every step, its substeps and retries
     if (root)
       steps = open_step_log(output_directory + "/steps.csv",
@@ -295,7 +354,11 @@ namespace kessel::apps
           row.push_back(q[k]);
           row.push_back(p[k]);
         }
-      write_row(history, row);
+      for (const auto &[name, model] : state_models)
+        for (const auto &[state, value] : model->states())
+          row.push_back(value);
+      write_row(history, row, 0, n_columns);
+      write_row(states_file, row, n_columns);
       written.push_back(row);
       if (!monitor)
         return;
@@ -323,7 +386,10 @@ namespace kessel::apps
                 rows.push_back(row);
               }
             if (root)
-              write_row(history, row);
+              {
+                write_row(history, row, 0, n_columns);
+                write_row(states_file, row, n_columns);
+              }
           }
         written = resumed->history;
       }
@@ -489,7 +555,7 @@ namespace kessel::apps
         const std::size_t last = (rows.size() - 1) / steps_per_cycle;
         for (std::size_t i = (last - 1) * steps_per_cycle; i < rows.size(); ++i)
           {
-            for (std::size_t j = 0; j < rows[i].size(); ++j)
+            for (std::size_t j = 0; j < n_columns; ++j)
               cycle.stream() << (j > 0 ? "," : "") << rows[i][j];
             cycle.stream() << '\n';
           }

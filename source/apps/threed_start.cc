@@ -5,6 +5,7 @@
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
+#include <kessel/coupling/linear_outlet.h>
 #include <kessel/initial/oned_start.h>
 #include <kessel/initial/steady_start.h>
 #include <kessel/network/builtin_models.h>
@@ -254,6 +255,17 @@ namespace kessel::apps
               base::TimeSeries(rcr->parameters.proximal_resistance +
                                rcr->parameters.distal_resistance),
               base::TimeSeries(rcr->parameters.mean_distal_pressure()));
+          else if (auto *network =
+                     dynamic_cast<coupling::LinearNetworkOutlet *>(model.get()))
+            {
+              // A network at constant flow: its DC resistance and pressure.
+              const auto  &l  = network->system;
+              const auto   s  = l.sources_at(0.);
+              const double P0 = l.output(l.steady_state(0., s), 0., s);
+              const double P1 = l.output(l.steady_state(1., s), 1., s);
+              steady[id]      = std::make_shared<coupling::ResistanceOutlet>(
+                base::TimeSeries(P1 - P0), base::TimeSeries(P0));
+            }
         initial::SteadyStartOptions options;
         options.time_step = steady_time_step > 0. ? steady_time_step :
                             table.is_constant()   ? 1. :
@@ -271,7 +283,16 @@ namespace kessel::apps
                                                   flow.time_step,
                                                   options,
                                                   log);
-        // Charge each capacitor to its steady pressure Pd + Rd Q.
+        // Charge each capacitor to its steady pressure Pd + Rd Q (every
+        // state of an outlet network to its steady state at Q).
+        for (const auto &[id, model] : simulation.outlets)
+          if (auto *network =
+                dynamic_cast<coupling::LinearNetworkOutlet *>(model.get()))
+            for (unsigned int k = 0; k < solver.cap_names().size(); ++k)
+              if (solver.cap_names()[k] == faces.at(id).name)
+                network->set_state(
+                  network->system.steady_state(result.flows[k],
+                                               network->system.sources_at(0.)));
         for (unsigned int k = 0; k < solver.cap_names().size(); ++k)
           {
             const auto rcr = rcrs.find(solver.cap_names()[k]);

@@ -24,6 +24,14 @@ namespace kessel::coupling
 
 
 
+  std::vector<std::pair<std::string, double>>
+  OutletModel::states() const
+  {
+    return {};
+  }
+
+
+
   void
   OutletModel::save(std::ostream &) const
   {}
@@ -128,6 +136,14 @@ namespace kessel::coupling
   {
     pc = parameters.capacitor_step_at(
       pc, step_flow_start, flow_end, step_time, step_size);
+  }
+
+
+
+  std::vector<std::pair<std::string, double>>
+  RCROutlet::states() const
+  {
+    return {{"Pc", pc}};
   }
 
 

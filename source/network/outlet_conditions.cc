@@ -3,6 +3,7 @@
 
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/text_file.h>
+#include <kessel/base/time_series.h>
 #include <kessel/network/outlet_conditions.h>
 
 #include <algorithm>
@@ -24,6 +25,26 @@ namespace kessel::network
     p.distal_pressure     = values[3];
     if (!pd_times.empty())
       p.distal_pressure_table = distal_pressure();
+    return p;
+  }
+
+
+
+  lumped::CoronaryBC::Parameters
+  OutletCondition::coronary() const
+  {
+    AssertThrow(type == "CORONARY" && values.size() == 6,
+                dealii::ExcMessage(origin + ": not a CORONARY condition."));
+    lumped::CoronaryBC::Parameters p;
+    p.Ra  = values[0];
+    p.Ram = values[1];
+    p.Rv  = values[2];
+    p.Ca  = values[3];
+    p.Cim = values[4];
+    p.Pv  = values[5];
+    p.Pim = pim_times.size() == 1 ?
+              base::TimeSeries(pim_values[0]) :
+              base::TimeSeries(pim_times, pim_values, origin + " (Pim)");
     return p;
   }
 
@@ -51,6 +72,7 @@ namespace kessel::network
       return type == "RCR"        ? 3 :
              type == "RESISTANCE" ? 1 :
              type == "PRESSURE"   ? 1 :
+             type == "CORONARY"   ? 5 :
                                     0;
     }
 
@@ -62,18 +84,20 @@ namespace kessel::network
       const std::size_t n = n_values(c.type);
       AssertThrow(n > 0,
                   dealii::ExcMessage(where +
-                                     ": the type must be RCR, RESISTANCE "
-                                     "or PRESSURE, not '" +
+                                     ": the type must be RCR, RESISTANCE, "
+                                     "PRESSURE or CORONARY, not '" +
                                      c.type + "'."));
       AssertThrow(c.values.size() == n ||
                     (c.values.size() == n + 1 && c.type != "PRESSURE"),
-                  dealii::ExcMessage(where + ": " + c.type + " needs " +
-                                     (c.type == "RCR"        ? "Rp C Rd [Pd]" :
-                                      c.type == "RESISTANCE" ? "R [Pd]" :
-                                                               "P") +
-                                     " (CGS), " +
-                                     std::to_string(c.values.size()) +
-                                     " value(s) given."));
+                  dealii::ExcMessage(
+                    where + ": " + c.type + " needs " +
+                    (c.type == "RCR"        ? "Rp C Rd [Pd]" :
+                     c.type == "RESISTANCE" ? "R [Pd]" :
+                     c.type == "CORONARY"   ? "Ra1 Ra2 Rv1 Ca Cc "
+                                              "[P_v] and Pim(t)" :
+                                              "P") +
+                    " (CGS), " + std::to_string(c.values.size()) +
+                    " value(s) given."));
       if (c.type != "PRESSURE" && c.values.size() == n)
         c.values.push_back(c.pd_values.empty() ? 0. : c.pd_values.front());
       for (std::size_t k = 0; k < c.values.size(); ++k)
@@ -81,11 +105,23 @@ namespace kessel::network
                     dealii::ExcMessage(where + ": a value is not a number."));
       for (std::size_t k = 0; k < n; ++k)
         AssertThrow(c.values[k] > 0. ||
-                      (c.type == "RCR" && k == 0 && c.values[k] == 0.) ||
+                      ((c.type == "RCR" || c.type == "CORONARY") && k == 0 &&
+                       c.values[k] == 0.) ||
                       c.type == "PRESSURE",
                     dealii::ExcMessage(where +
                                        ": resistances and capacitances "
-                                       "must be positive (Rp may be 0)."));
+                                       "must be positive (Rp, Ra1 may be "
+                                       "0)."));
+      if (c.type == "CORONARY")
+        {
+          AssertThrow(!c.pim_times.empty() &&
+                        c.pim_times.size() == c.pim_values.size(),
+                      dealii::ExcMessage(where +
+                                         ": the intramyocardial pressure "
+                                         "Pim(t) is missing."));
+          if (c.pim_times.size() > 1)
+            base::TimeSeries(c.pim_times, c.pim_values, where + " (Pim)");
+        }
       if (!c.pd_times.empty())
         // Throws if the table is not one (sizes, increasing times).
         base::TimeSeries(c.pd_times, c.pd_values, where + " (Pd table)");
@@ -109,7 +145,7 @@ namespace kessel::network
 
 
   OutletConditions
-  parse_outlet_conditions(const std::string &text)
+  parse_outlet_conditions(const std::string &text, const std::string &directory)
   {
     OutletConditions conditions;
     for (const std::string &item :
@@ -123,10 +159,38 @@ namespace kessel::network
         std::istringstream in(item.substr(colon + 1));
         OutletCondition    c;
         in >> c.type;
-        std::string word;
+        const std::string where = "Outlet conditions, cap '" + name + "'";
+        std::string       word;
         while (in >> word)
-          c.values.push_back(dealii::Utilities::string_to_double(word));
-        finish(c, "Outlet conditions, cap '" + name + "'");
+          if (c.type == "CORONARY" && c.values.size() == 5 &&
+              c.pim_times.empty())
+            {
+              // The Pim(t) table's file, relative to the parameter file.
+              const auto table = base::read_time_series(
+                directory.empty() || word.front() == '/' ?
+                  word :
+                  directory + "/" + word);
+              c.pim_times  = table.times();
+              c.pim_values = table.values();
+            }
+          else
+            {
+              try
+                {
+                  c.values.push_back(dealii::Utilities::string_to_double(word));
+                }
+              catch (const std::exception &)
+                {
+                  AssertThrow(false,
+                              dealii::ExcMessage(
+                                where + ": '" + word + "' is not a number" +
+                                (c.type == "CORONARY" ?
+                                   " (CORONARY needs Ra1 Ra2 Rv1 Ca Cc "
+                                   "PIM_FILE [P_v])." :
+                                   ".")));
+                }
+            }
+        finish(c, where);
         c.source = "Outlet conditions";
         add(conditions, name, c);
       }
@@ -186,7 +250,7 @@ namespace kessel::network
                        filename);
     AssertThrow(root.is_object() &&
                   (root.contains("rcr") || root.contains("resistance") ||
-                   root.contains("pressure")),
+                   root.contains("pressure") || root.contains("coronary")),
                 dealii::ExcMessage(
                   filename +
                   ": expected Kessel's outlet conditions layout {\"rcr\": "
@@ -197,7 +261,8 @@ namespace kessel::network
          std::vector<std::pair<std::string, std::string>>{
            {"rcr", "RCR"},
            {"resistance", "RESISTANCE"},
-           {"pressure", "PRESSURE"}})
+           {"pressure", "PRESSURE"},
+           {"coronary", "CORONARY"}})
       {
         if (!root.contains(block))
           continue;
@@ -217,9 +282,23 @@ namespace kessel::network
                 c.values.push_back(json_number(values, key, where));
             else if (type == "RESISTANCE")
               c.values.push_back(json_number(values, "R", where));
+            else if (type == "CORONARY")
+              {
+                for (const char *key : {"Ra1", "Ra2", "Rv1", "Ca", "Cc"})
+                  c.values.push_back(json_number(values, key, where));
+                if (values.contains("P_v"))
+                  c.values.push_back(json_number(values, "P_v", where));
+                AssertThrow(values.contains("t") && values.contains("Pim") &&
+                              values.at("t").is_array() &&
+                              values.at("Pim").is_array(),
+                            dealii::ExcMessage(where + ": the arrays \"t\" and "
+                                                       "\"Pim\" are missing."));
+                c.pim_times  = values.at("t").get<std::vector<double>>();
+                c.pim_values = values.at("Pim").get<std::vector<double>>();
+              }
             else
               c.values.push_back(json_number(values, "P", where));
-            if (type != "PRESSURE")
+            if (type == "RCR" || type == "RESISTANCE")
               json_distal_pressure(values, where, c);
             finish(c, where);
             c.source = filename;
@@ -268,6 +347,15 @@ namespace kessel::network
           distal(c, entry);
           root["resistance"][name] = entry;
         }
+      else if (c.type == "CORONARY")
+        root["coronary"][name] = {{"Ra1", c.values[0]},
+                                  {"Ra2", c.values[1]},
+                                  {"Rv1", c.values[2]},
+                                  {"Ca", c.values[3]},
+                                  {"Cc", c.values[4]},
+                                  {"P_v", c.values[5]},
+                                  {"t", c.pim_times},
+                                  {"Pim", c.pim_values}};
       else
         root["pressure"][name] = {{"P", c.values[0]}};
     return root;
@@ -345,7 +433,7 @@ namespace kessel::network
                   ": both Outlet conditions and Outlet conditions file are "
                   "set; give the conditions in one place."));
     if (files.empty())
-      return parse_outlet_conditions(text);
+      return parse_outlet_conditions(text, directory);
     return read_outlet_conditions(
       files, base::resolve_path(prm.get("Outlet faces file"), directory));
   }

@@ -82,8 +82,9 @@ namespace kessel::network
     declare_outlet_condition_entries(
       prm,
       "Per outlet cap: 'cap: RCR Rp C Rd [Pd]; cap: RESISTANCE R [Pd]; cap: "
-      "PRESSURE P' [dyn s/cm^5, cm^5/dyn, dyn/cm^2]. Every outlet needs "
-      "one.");
+      "PRESSURE P; cap: CORONARY Ra1 Ra2 Rv1 Ca Cc PIM_FILE [P_v]' [dyn "
+      "s/cm^5, cm^5/dyn, dyn/cm^2; PIM_FILE a `t Pim` table, s and dyn/cm^2, "
+      "relative to the parameter file]. Every outlet needs one.");
     prm.leave_subsection();
   }
 
@@ -358,8 +359,18 @@ namespace kessel::network
             seg.outlet_condition     = c.type;
             seg.outlet_table         = "BC_" + v.outlet;
             auto &rows               = m.tables[seg.outlet_table];
-            for (const double x : c.values)
-              rows.emplace_back(0., x);
+            if (c.type == "CORONARY")
+              {
+                // svOneDSolver's order: Ra1, Ra2, Ca, Cc, Rv1, P_v, then
+                // the rows (t, Pim).
+                for (const unsigned int k : {0u, 1u, 3u, 4u, 2u, 5u})
+                  rows.emplace_back(0., c.values[k]);
+                for (std::size_t k = 0; k < c.pim_times.size(); ++k)
+                  rows.emplace_back(c.pim_times[k], c.pim_values[k]);
+              }
+            else
+              for (const double x : c.values)
+                rows.emplace_back(0., x);
             // A Pd(t) table replaces the constant Pd row by its rows.
             if (!c.pd_times.empty())
               {
@@ -427,6 +438,15 @@ namespace kessel::network
               values = {{"Rp", x[0]}, {"C", x[1]}, {"Rd", x[2]}, {"Pd", x[3]}};
             else if (c.type == "RESISTANCE")
               values = {{"R", x[0]}, {"Pd", x[1]}};
+            else if (c.type == "CORONARY")
+              values = {{"Ra1", x[0]},
+                        {"Ra2", x[1]},
+                        {"Rv1", x[2]},
+                        {"Ca", x[3]},
+                        {"Cc", x[4]},
+                        {"P_v", x[5]},
+                        {"t", c.pim_times},
+                        {"Pim", c.pim_values}};
             else
               values = {{"P", x[0]}};
             if (!c.pd_times.empty()) // svZeroDSolver's Pd(t): lists with t

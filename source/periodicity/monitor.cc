@@ -17,7 +17,7 @@ namespace kessel::periodicity
                                    "RCR outlet, whose time constant sets the "
                                    "periodic state."));
     for (const auto &o : outlets)
-      history.push_back({o.name, o.rcr, {}, {}});
+      history.push_back({o.name, o.model, {}, {}});
   }
 
 

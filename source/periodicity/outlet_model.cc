@@ -64,22 +64,11 @@ namespace kessel::periodicity
         case Type::resistance:
           return {};
         case Type::coronary:
-          {
-            // With Q given, the pressures P_a (on Ca) and P_im (on Cim)
-            // obey C dP/dt = K P + sources, C = diag(Ca, Cim),
-            // K = [[-G, G], [G, -(G + Gv)]], G = 1/Ra2, Gv = 1/Rv1: the time
-            // constants are -1/lambda for the eigenvalues of C^{-1} K.
-            const auto  &p  = coronary;
-            const double Gv = 1. / p.Rv;
-            if (p.Ram == 0.)
-              return {(p.Ca + p.Cim) / Gv};
-            const double G    = 1. / p.Ram;
-            const double tr   = -G / p.Ca - (G + Gv) / p.Cim;
-            const double det  = G * Gv / (p.Ca * p.Cim);
-            const double root = std::sqrt(tr * tr - 4. * det);
-            // Both roots without cancellation: tau = (-tr +- root)/(2 det).
-            return {(root - tr) / (2. * det), 2. / (root - tr)};
-          }
+          // The eigenvalues of the flow-driven network (linear_system());
+          // without Ra2 the two capacitors are one node.
+          if (coronary.Ram == 0.)
+            return {(coronary.Ca + coronary.Cim) * coronary.Rv};
+          return linear_system().time_constants();
       }
     return {};
   }
@@ -140,7 +129,92 @@ namespace kessel::periodicity
   bool
   OutletModel::has_periodic_pressure() const
   {
-    return type != Type::coronary;
+    return type != Type::coronary || coronary.Ram > 0.;
+  }
+
+
+
+  lumped::LinearOutlet
+  OutletModel::linear_system() const
+  {
+    lumped::LinearOutlet l;
+    switch (type)
+      {
+        case Type::rcr:
+          {
+            // C dPc/dt = Q - (Pc - Pd)/Rd, P = Pc + Rp Q.
+            const double C = rcr.capacitance, Rd = rcr.distal_resistance;
+            l.M.reinit(1, 1);
+            l.S.reinit(1, 1);
+            l.b.reinit(1);
+            l.c.reinit(1);
+            l.e.reinit(1);
+            l.M(0, 0)      = -1. / (Rd * C);
+            l.S(0, 0)      = 1. / (Rd * C);
+            l.b[0]         = 1. / C;
+            l.c[0]         = 1.;
+            l.d            = rcr.proximal_resistance;
+            l.state_names  = {"Pc"};
+            const auto rcr = this->rcr;
+            l.sources      = [rcr](const double t) {
+              return std::vector<double>{rcr.distal_pressure_at(t)};
+            };
+            if (rcr.has_distal_pressure_table())
+              l.kinks = [rcr](const double t0, const double t1) {
+                return lumped::table_kinks(rcr.distal_pressure_table, t0, t1);
+              };
+            return l;
+          }
+        case Type::resistance:
+          {
+            l.S.reinit(0, 1);
+            l.e.reinit(1);
+            l.e[0]         = 1.;
+            l.d            = resistance;
+            const double p = pressure;
+            l.sources = [p](const double) { return std::vector<double>{p}; };
+            return l;
+          }
+        case Type::coronary:
+          {
+            // States P_a (on Ca) and z = P_b - Pim (across Cim):
+            // Ca dP_a/dt = Q - (P_a - P_b)/Ra2,
+            // Cim dz/dt = (P_a - P_b)/Ra2 - (P_b - P_v)/Rv1, P = P_a + Ra1 Q;
+            // sources Pim(t) and P_v.
+            const auto &p = coronary;
+            AssertThrow(p.Ram > 0.,
+                        dealii::ExcMessage("The limit cycle of a coronary "
+                                           "outlet needs Ra2 > 0."));
+            const double G = 1. / p.Ram, Gv = 1. / p.Rv;
+            l.M.reinit(2, 2);
+            l.S.reinit(2, 2);
+            l.b.reinit(2);
+            l.c.reinit(2);
+            l.e.reinit(2);
+            l.M(0, 0) = -G / p.Ca;
+            l.M(0, 1) = G / p.Ca;
+            l.M(1, 0) = G / p.Cim;
+            l.M(1, 1) = -(G + Gv) / p.Cim;
+            l.S(0, 0) = G / p.Ca;
+            l.S(1, 0) = -(G + Gv) / p.Cim;
+            l.S(1, 1) = Gv / p.Cim;
+            l.b[0]    = 1. / p.Ca;
+            l.c[0]    = 1.;
+            l.d       = p.Ra;
+            // The pressure on Ca, and across Cc (P_b - Pim).
+            l.state_names    = {"P_Ca", "dP_Cc"};
+            const auto   Pim = p.Pim;
+            const double Pv  = p.Pv;
+            l.sources        = [Pim, Pv](const double t) {
+              return std::vector<double>{Pim.value(t), Pv};
+            };
+            l.kinks = [Pim](const double t0, const double t1) {
+              return lumped::table_kinks(Pim, t0, t1);
+            };
+            return l;
+          }
+      }
+    return l;
   }
 
 
@@ -152,6 +226,8 @@ namespace kessel::periodicity
     AssertThrow(has_periodic_pressure(),
                 dealii::ExcMessage("The pointwise limit cycle of a " +
                                    type_name() + " outlet is not computed."));
+    if (type == Type::coronary)
+      return linear_system().periodic_pressure(times, flow);
     std::vector<double> p(flow.size());
     if (type == Type::resistance)
       {

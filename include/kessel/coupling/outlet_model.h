@@ -7,6 +7,8 @@
 #include <iosfwd>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace kessel::coupling
 {
@@ -38,6 +40,11 @@ namespace kessel::coupling
     /// Accepts the step with its final flow.
     virtual void
     commit(const double flow_end);
+
+    /// The internal states by name (capacitor pressures in dyn/cm^2), for
+    /// outlet_states.csv; none for a resistance or a prescribed pressure.
+    virtual std::vector<std::pair<std::string, double>>
+    states() const;
 
     /// Internal state (capacitor pressure, ...) for checkpoints and output.
     virtual void
@@ -101,6 +108,8 @@ namespace kessel::coupling
     dpressure_dflow(const double flow_end) const override;
     void
     commit(const double flow_end) override;
+    std::vector<std::pair<std::string, double>>
+    states() const override;
     void
     save(std::ostream &out) const override;
     void

@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <kessel/base/time_series.h>
+#include <kessel/lumped/coronary.h>
 #include <kessel/lumped/windkessel.h>
 
 #include <nlohmann/json.hpp>
@@ -22,9 +23,13 @@ namespace kessel::network
    */
   struct OutletCondition
   {
-    /// RCR (values Rp, C, Rd, Pd), RESISTANCE (R, Pd) or PRESSURE (P).
+    /// RCR (values Rp, C, Rd, Pd), RESISTANCE (R, Pd), PRESSURE (P) or
+    /// CORONARY (Ra1, Ra2, Rv1, Ca, Cc, P_v: svZeroDSolver's names).
     std::string         type;
     std::vector<double> values;
+    /// CORONARY: the intramyocardial pressure Pim(t) (s, dyn/cm^2),
+    /// periodic over the table's span.
+    std::vector<double> pim_times, pim_values;
     /// A time-dependent distal pressure (RCR, RESISTANCE): times in s and
     /// Pd in dyn/cm^2, periodic over the table's span; empty when Pd is
     /// the constant in values.
@@ -37,6 +42,10 @@ namespace kessel::network
     lumped::RCRParameters
     rcr() const;
 
+    /// The coronary's parameters with its Pim(t) (type CORONARY only).
+    lumped::CoronaryBC::Parameters
+    coronary() const;
+
     /// The distal pressure (RCR, RESISTANCE) as a constant or a table.
     base::TimeSeries
     distal_pressure() const;
@@ -46,11 +55,14 @@ namespace kessel::network
   using OutletConditions = std::map<std::string, OutletCondition>;
 
   /**
-   * Parses `cap: RCR Rp C Rd Pd; cap: RESISTANCE R Pd; cap: PRESSURE P`
-   * (dyn s/cm^5, cm^5/dyn, dyn/cm^2; a missing Pd is 0).
+   * Parses `cap: RCR Rp C Rd Pd; cap: RESISTANCE R Pd; cap: PRESSURE P;
+   * cap: CORONARY Ra1 Ra2 Rv1 Ca Cc PIM_FILE [P_v]` (dyn s/cm^5, cm^5/dyn,
+   * dyn/cm^2; a missing Pd or P_v is 0; PIM_FILE a two-column `t Pim`
+   * table relative to @p directory).
    */
   OutletConditions
-  parse_outlet_conditions(const std::string &text);
+  parse_outlet_conditions(const std::string &text,
+                          const std::string &directory = "");
 
   /**
    * Reads outlet conditions from a file, by its form:
@@ -86,7 +98,9 @@ namespace kessel::network
    * Kessel's JSON layout of outlet conditions (the outlet_bcs.json a 3D
    * run writes, and the BC.json of `kessel periodicity`):
    * `{"period_s": T, "rcr": {cap: {"Rp", "C", "Rd", "Po"}}, "resistance":
-   * {cap: {"R", "Po"}}, "pressure": {cap: {"P"}}}`; a time-dependent distal
+   * {cap: {"R", "Po"}}, "pressure": {cap: {"P"}}, "coronary": {cap: {"Ra1",
+   * "Ra2", "Rv1", "Ca", "Cc", "P_v", "t": [...], "Pim": [...]}}}` (the
+   * coronary as svZeroDSolver's CORONARY bc_values); a time-dependent distal
    * pressure is `"Pd": {"t": [...], "values": [...]}`, and a number under
    * "Pd" is read like "Po". Other keys (Pc0, cap_area_cm2, units, ...)
    * are ignored.

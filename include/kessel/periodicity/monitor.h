@@ -19,8 +19,9 @@ namespace kessel::periodicity
   public:
     struct Outlet
     {
-      std::string           name;
-      lumped::RCRParameters rcr;
+      std::string name;
+      /// RCR, resistance or coronary (any linear outlet network).
+      OutletModel model;
     };
 
     /// Cycles start at @p t_start; @p period in s; @p tolerance a fraction.

@@ -2,6 +2,7 @@
 #define KESSEL_PERIODICITY_OUTLET_MODEL_H
 
 #include <kessel/lumped/coronary.h>
+#include <kessel/lumped/linear_outlet.h>
 #include <kessel/lumped/windkessel.h>
 
 #include <string>
@@ -17,10 +18,12 @@ namespace kessel::periodicity
    * - RCR: exact limit cycle for a piecewise-linear Q, tau = Rd C;
    * - resistance P = Po + R Q: periodic at once (no time constant);
    * - coronary (Kim et al. 2010, svZeroDSolver's CORONARY): two capacitors,
-   *   two time constants from the eigenvalues of its flow-driven 2x2 system;
-   *   its pointwise limit cycle (with the intramyocardial pressure) is not
-   *   computed here, but its periodic cycle mean is exact, since the
-   *   capacitor flows of a periodic state average to zero.
+   *   two time constants from the eigenvalues of its flow-driven 2x2 system,
+   *   its limit cycle with the intramyocardial pressure Pim(t).
+   * Each is a LinearOutlet (linear_system()): one mechanism for the limit
+   * cycle and the time constants. The periodic cycle means are exact in
+   * closed form, since the capacitor flows of a periodic state average to
+   * zero.
    */
   struct OutletModel
   {
@@ -78,7 +81,14 @@ namespace kessel::periodicity
     double
     periodic_mean_pressure(const double mean_flow) const;
 
-    /// Whether periodic_pressure() is available (RCR, resistance).
+    /// The outlet as a linear network driven by its flow: states
+    /// (capacitor pressures), sources (Pd(t), Po, Pim(t), P_v).
+    lumped::LinearOutlet
+    linear_system() const;
+
+    /// Whether periodic_pressure() is available (all but a coronary
+    /// without Ra2, whose two capacitors are then one node and whose
+    /// pressure would need dPim/dt).
     bool
     has_periodic_pressure() const;
 
