@@ -284,7 +284,16 @@ namespace kessel::apps
             write_stage_record(this_run.output_directory, record);
           });
           dealii::Timer timer;
-          AssertThrow(this_run.run(print, &result.statistics) == 0,
+          const int     code = this_run.run(print, &result.statistics);
+          if (code == 3)
+            {
+              // SIGTERM/SIGINT: the 3D run wrote its checkpoint.
+              print << "=== kessel pipeline interrupted in the " << condition
+                    << " start: continue with `kessel pipeline " << filename
+                    << " --resume` ===\n";
+              return 3;
+            }
+          AssertThrow(code == 0,
                       dealii::ExcMessage("kessel pipeline: the " + condition +
                                          " run failed."));
           result.wall = timer.wall_time();
