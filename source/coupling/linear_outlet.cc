@@ -26,16 +26,14 @@ namespace kessel::coupling
                                   const double flow_start)
   {
     OutletModel::begin_step(time, dt, flow_start);
-    // x(t + dt) = E x + f(Q_{n+1}), f affine in Q_{n+1}: from Q_{n+1} = 0
-    // and 1.
-    const auto zero = system.interval(time, time + dt, flow_start, 0.);
-    const auto one  = system.interval(time, time + dt, flow_start, 1.);
+    // x(t + dt) = E x + f(Q_{n+1}), f affine in Q_{n+1}: its value at
+    // Q_{n+1} = 0 and its slope.
+    const auto step = system.interval(time, time + dt, flow_start, 0.);
     base.reinit(x.size());
-    zero.E.vmult(base, x);
-    base += zero.f;
-    slope = one.f;
-    slope -= zero.f;
-    s1 = system.sources_at(time + dt);
+    step.E.vmult(base, x);
+    base += step.f;
+    slope = step.df_dq1;
+    s1    = system.sources_at(time + dt);
   }
 
 

@@ -144,7 +144,9 @@ namespace kessel::lumped
                          const double q1) const
   {
     const unsigned int n = n_states();
-    Interval r{dealii::FullMatrix<double>(n, n), dealii::Vector<double>(n)};
+    Interval           r{dealii::FullMatrix<double>(n, n),
+               dealii::Vector<double>(n),
+               dealii::Vector<double>(n)};
     for (unsigned int i = 0; i < n; ++i)
       r.E(i, i) = 1.;
     if (n == 0)
@@ -154,11 +156,13 @@ namespace kessel::lumped
       if (t - points.back() > 1e-12 * (t1 - t0) && t1 - t > 1e-12 * (t1 - t0))
         points.push_back(t);
     points.push_back(t1);
-    const auto flow = [&](const double t) {
-      return q0 + (q1 - q0) * (t - t0) / (t1 - t0);
+    // The weight of q1 in Q(t): du/dq1 = b w(t).
+    const auto weight = [&](const double t) { return (t - t0) / (t1 - t0); };
+    const auto flow   = [&](const double t) {
+      return q0 + (q1 - q0) * weight(t);
     };
     dealii::FullMatrix<double> E(n);
-    dealii::Vector<double>     x(n);
+    dealii::Vector<double>     x(n), db0(n), db1(n);
     auto                       u = input(q0, sources_at(t0));
     for (std::size_t k = 0; k + 1 < points.size(); ++k)
       {
@@ -169,6 +173,15 @@ namespace kessel::lumped
         st.F0.vmult_add(x, u);
         st.F1.vmult_add(x, u1);
         r.f = x;
+        // The same recursion for df/dq1.
+        db0 = b;
+        db0 *= weight(points[k]);
+        db1 = b;
+        db1 *= weight(points[k + 1]);
+        st.E.vmult(x, r.df_dq1);
+        st.F0.vmult_add(x, db0);
+        st.F1.vmult_add(x, db1);
+        r.df_dq1 = x;
         st.E.mmult(E, r.E);
         r.E = E;
         u   = u1;

@@ -59,6 +59,8 @@ namespace kessel::lumped
     {
       dealii::FullMatrix<double> E;
       dealii::Vector<double>     f;
+      /// df/dq1 (f is affine in q1): what an implicit coupling needs.
+      dealii::Vector<double> df_dq1;
     };
     Interval
     interval(const double t0,
