@@ -261,6 +261,10 @@ namespace kessel::apps
           prm.leave_subsection();
           this_run.parameter_file  = filename;
           this_run.used_parameters = base::parameter_text(prm);
+          // One mesh for all starts and resumes (made by the first).
+          this_run.mesh.cache_file = base_directory + "/mesh/mesh.bin";
+          this_run.mesh.cache_parameters =
+            mesh_parameter_text(this_run.used_parameters);
           Result result;
           result.condition = condition;
           StageRecord record;

@@ -9,6 +9,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace kessel::apps
 {
@@ -144,5 +146,39 @@ namespace kessel::apps
                      (now == "missing" ? " is missing" : " changed");
       }
     return changed;
+  }
+
+
+
+  std::string
+  mesh_parameter_text(const std::string &parameter_text)
+  {
+    std::istringstream       in(parameter_text);
+    std::vector<std::string> path;
+    std::string              line, text;
+    const auto               is_mesh = [&]() {
+      return (!path.empty() &&
+              (path[0] == "Built-in model" || path[0] == "Meshing")) ||
+             (path.size() > 1 && path[0] == "Navier-Stokes" &&
+              path[1] == "Mesh");
+    };
+    while (std::getline(in, line))
+      {
+        const auto first = line.find_first_not_of(' ');
+        if (first == std::string::npos)
+          continue;
+        const std::string word = line.substr(first);
+        if (word.rfind("subsection ", 0) == 0)
+          path.push_back(word.substr(11));
+        else if (word == "end" && !path.empty())
+          path.pop_back();
+        else if (is_mesh())
+          {
+            for (const auto &section : path)
+              text += section + "/";
+            text += word + "\n";
+          }
+      }
+    return text;
   }
 } // namespace kessel::apps

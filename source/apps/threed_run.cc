@@ -83,6 +83,8 @@ namespace kessel::apps
     simulation->mesh_seconds = timer.wall_time();
     for (const auto &warning : simulation->mesh.warnings)
       log << warning << '\n';
+    if (!simulation->mesh.cache_note.empty())
+      log << simulation->mesh.cache_note << '\n';
     const auto  &faces    = simulation->mesh.serial.faces;
     unsigned int inlet_id = dealii::numbers::invalid_unsigned_int;
     std::string  cap_list;

@@ -5,11 +5,13 @@
 #include <deal.II/grid/tria_description.h>
 
 #include <kessel/base/atomic_file.h>
+#include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/network/surface.h>
 #include <kessel/network/triangulation.h>
 #include <kessel/threed/flow_mesh.h>
 
+#include <filesystem>
 #include <stdexcept>
 
 namespace kessel::threed
@@ -99,54 +101,153 @@ namespace kessel::threed
       return network::read_face_table(text);
     }
 
+    /// A VolumeMesh in plain arrays, to broadcast or keep in a file.
+    struct PackedMesh
+    {
+      std::vector<double>       points;
+      std::vector<unsigned int> ints, cells, boundary_faces, boundary_face_id,
+        ids, types;
+      std::vector<std::string> names;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &points &ints &cells &boundary_faces &boundary_face_id &ids
+          &types &names;
+      }
+    };
+
+    PackedMesh
+    pack(const network::VolumeMesh &mesh)
+    {
+      PackedMesh packed;
+      for (const auto &p : mesh.points)
+        for (unsigned int d = 0; d < 3; ++d)
+          packed.points.push_back(p[d]);
+      packed.ints           = {mesh.vertices_per_cell, mesh.vertices_per_face};
+      packed.cells          = mesh.cells;
+      packed.boundary_faces = mesh.boundary_faces;
+      packed.boundary_face_id = mesh.boundary_face_id;
+      for (const auto &[id, info] : mesh.faces)
+        {
+          packed.ids.push_back(id);
+          packed.names.push_back(info.name);
+          packed.types.push_back(info.type == network::FaceType::cap);
+        }
+      return packed;
+    }
+
+    network::VolumeMesh
+    unpack(PackedMesh &&packed)
+    {
+      AssertThrow(packed.ints.size() == 2 && packed.points.size() % 3 == 0 &&
+                    packed.ids.size() == packed.names.size() &&
+                    packed.ids.size() == packed.types.size(),
+                  dealii::ExcMessage("A damaged mesh record."));
+      network::VolumeMesh mesh;
+      mesh.points.resize(packed.points.size() / 3);
+      for (unsigned int i = 0; i < mesh.points.size(); ++i)
+        mesh.points[i] = dealii::Point<3>(packed.points[3 * i],
+                                          packed.points[3 * i + 1],
+                                          packed.points[3 * i + 2]);
+      mesh.vertices_per_cell = packed.ints[0];
+      mesh.vertices_per_face = packed.ints[1];
+      mesh.cells             = std::move(packed.cells);
+      mesh.boundary_faces    = std::move(packed.boundary_faces);
+      mesh.boundary_face_id  = std::move(packed.boundary_face_id);
+      for (unsigned int i = 0; i < packed.ids.size(); ++i)
+        mesh.faces[packed.ids[i]] = {packed.names[i],
+                                     packed.types[i] ? network::FaceType::cap :
+                                                       network::FaceType::wall};
+      return mesh;
+    }
+
     /// Sends rank 0's mesh to every rank.
     void
     broadcast(network::VolumeMesh &mesh, const MPI_Comm comm)
     {
       if (dealii::Utilities::MPI::n_mpi_processes(comm) == 1)
         return;
-      std::vector<double> points;
-      for (const auto &p : mesh.points)
-        for (unsigned int d = 0; d < 3; ++d)
-          points.push_back(p[d]);
-      std::vector<unsigned int> ints = {mesh.vertices_per_cell,
-                                        mesh.vertices_per_face};
-      std::vector<std::string>  names;
-      std::vector<unsigned int> ids, types;
-      for (const auto &[id, info] : mesh.faces)
+      mesh = unpack(dealii::Utilities::MPI::broadcast(comm, pack(mesh), 0));
+    }
+
+    /// A mesh as the cache file keeps it: what it was made from, the mesh
+    /// and the warnings meshing gave.
+    struct MeshRecord
+    {
+      std::string              key;
+      PackedMesh               mesh;
+      std::vector<std::string> warnings;
+
+      template <class Archive>
+      void
+      serialize(Archive &archive, const unsigned int)
+      {
+        archive &key &mesh &warnings;
+      }
+    };
+
+    /// The fingerprint of what a meshed source's mesh depends on.
+    std::string
+    cache_key(const MeshSource &source)
+    {
+      std::string text = source.cache_parameters + "\nsource " +
+                         base::file_fingerprint(source.source) +
+                         "\nface names " +
+                         base::file_fingerprint(source.face_names);
+      return base::fingerprint(text);
+    }
+
+    /// Rank 0: the kept mesh of @p source if it was made from the same
+    /// parameters and files; false (and why in @p mesh's note) if not.
+    bool
+    read_cached(const MeshSource &source, FlowMesh &mesh)
+    {
+      std::string data;
+      if (!std::filesystem::exists(source.cache_file))
         {
-          ids.push_back(id);
-          names.push_back(info.name);
-          types.push_back(info.type == network::FaceType::cap);
+          mesh.cache_note = "Mesh: made, and kept in " + source.cache_file;
+          return false;
         }
-      auto data       = std::make_tuple(points,
-                                  ints,
-                                  mesh.cells,
-                                  mesh.boundary_faces,
-                                  mesh.boundary_face_id,
-                                  ids,
-                                  names,
-                                  types);
-      data            = dealii::Utilities::MPI::broadcast(comm, data, 0);
-      std::tie(points,
-               ints,
-               mesh.cells,
-               mesh.boundary_faces,
-               mesh.boundary_face_id,
-               ids,
-               names,
-               types) = data;
-      mesh.points.resize(points.size() / 3);
-      for (unsigned int i = 0; i < mesh.points.size(); ++i)
-        mesh.points[i] =
-          dealii::Point<3>(points[3 * i], points[3 * i + 1], points[3 * i + 2]);
-      mesh.vertices_per_cell = ints[0];
-      mesh.vertices_per_face = ints[1];
-      mesh.faces.clear();
-      for (unsigned int i = 0; i < ids.size(); ++i)
-        mesh.faces[ids[i]] = {names[i],
-                              types[i] ? network::FaceType::cap :
-                                         network::FaceType::wall};
+      MeshRecord record;
+      try
+        {
+          AssertThrow(base::read_record_file(source.cache_file, data),
+                      dealii::ExcMessage("incomplete"));
+          base::deserialise(data, record);
+        }
+      catch (...)
+        {
+          mesh.cache_note = "Mesh: " + source.cache_file +
+                            " is damaged: meshed again, and kept there";
+          return false;
+        }
+      if (record.key != cache_key(source))
+        {
+          mesh.cache_note = "Mesh: " + source.cache_file +
+                            " was made from other meshing parameters or "
+                            "geometry files: meshed again, and kept there";
+          return false;
+        }
+      mesh.serial     = unpack(std::move(record.mesh));
+      mesh.warnings   = record.warnings;
+      mesh.cache_note = "Mesh: read from " + source.cache_file +
+                        " (made from the same parameters and files)";
+      return true;
+    }
+
+    /// Rank 0: keeps @p mesh in the cache file.
+    void
+    write_cached(const MeshSource &source, const FlowMesh &mesh)
+    {
+      MeshRecord record;
+      record.key      = cache_key(source);
+      record.mesh     = pack(mesh.serial);
+      record.warnings = mesh.warnings;
+      std::filesystem::create_directories(
+        std::filesystem::path(source.cache_file).parent_path());
+      base::write_record_file(source.cache_file, base::serialise(record));
     }
   } // namespace
 
@@ -180,7 +281,17 @@ namespace kessel::threed
     // instead of waiting for a mesh), every rank partitions the same serial
     // triangulation, each keeps its part.
     base::on_root(comm, [&]() {
-      if (network::is_builtin_model(source.source))
+      // Meshing (not reading) is what a cache file saves.
+      const bool meshed =
+        network::is_builtin_model(source.source) ||
+        (source.source.size() > 4 &&
+         source.source.substr(source.source.size() - 4) == ".vtp");
+      const bool cache = meshed && !source.cache_file.empty();
+      if (cache && read_cached(source, mesh))
+        {
+          // The kept mesh of the same parameters and files.
+        }
+      else if (network::is_builtin_model(source.source))
         {
           auto geometry  = source.geometry;
           geometry.model = source.source;
@@ -214,6 +325,8 @@ namespace kessel::threed
         }
       if (!mesh.warnings.empty() && mesh.warnings.back().empty())
         mesh.warnings.pop_back();
+      if (cache && mesh.cache_note.rfind("Mesh: read", 0) != 0)
+        write_cached(source, mesh);
       AssertThrow(mesh.serial.vertices_per_cell == 4 ||
                     mesh.serial.vertices_per_cell == 8,
                   dealii::ExcMessage("Unsupported cell type."));

@@ -11,6 +11,8 @@
 # - with the finished start's outlets.csv cut short: that start is redone;
 # - with the parameters changed: the start runs anew, not from the old
 #   checkpoints;
+# - the mesh is made once (mesh/mesh.bin) and read by each resume; a
+#   damaged mesh.bin or other meshing parameters mesh again;
 # each time report/cycles.csv and convergence.csv's cycle counts, and the
 # 3D outlets.csv, equal the uninterrupted run's within 1e-10 relative.
 # usage: pipeline_resume.sh KESSEL
@@ -73,6 +75,8 @@ if grep -q "Resuming from .*1d/initial/checkpoint-[0-9]*.bin" resume1.log; then
 else
   fail "the 1D run did not continue from its checkpoint"
 fi
+grep -q "^Mesh: read from $results/mesh/mesh.bin" resume1.log ||
+  fail "the resume meshed again"
 same "killed in the 1D stage"
 
 # 2. Killed in the 3D stage.
@@ -116,18 +120,25 @@ else
 fi
 cmp -s before.csv "$results/report/cycles.csv" || fail "the rewritten report differs"
 
-# 4. A damaged output: that start is redone.
+# 4. A damaged output: that start is redone; a damaged mesh.bin: meshed
+# again.
 head -5 "$results/1d/outlets.csv" > cut.csv && mv cut.csv "$results/1d/outlets.csv"
+head -c 1000 "$results/mesh/mesh.bin" > cut.bin && mv cut.bin "$results/mesh/mesh.bin"
 "$kessel" pipeline p.prm --resume > resume4.log 2>&1 || { tail -30 resume4.log; exit 1; }
 grep -q "outlets.csv changed since: it runs anew" resume4.log ||
   fail "the damaged outlets.csv was not found"
+grep -q "mesh.bin is damaged: meshed again" resume4.log ||
+  fail "the damaged mesh.bin was not found"
 same "outlets.csv damaged"
 
-# 5. Other parameters: the old checkpoints are not used.
+# 5. Other parameters (and edge size): the old checkpoints and mesh are not
+# used.
 rm -rf "$results"
 killed_after "$results/1d/checkpoint-10.bin" kill5.log
-sed -e 's/set Periodicity tolerance            = 0.01/set Periodicity tolerance            = 0.02/' p.prm > q.prm
+sed -e 's/set Periodicity tolerance            = 0.01/set Periodicity tolerance            = 0.02/' \
+    -e 's/set Edge size           = 0.35/set Edge size           = 0.4/' p.prm > q.prm
 cmp -s p.prm q.prm && { echo "could not edit the tolerance"; exit 1; }
+grep -q "set Edge size           = 0.4" q.prm || { echo "could not edit the edge size"; exit 1; }
 mv q.prm p.prm
 "$kessel" pipeline p.prm --resume > resume5.log 2>&1 || { tail -30 resume5.log; exit 1; }
 if grep -q "changed since its run: it runs anew" resume5.log && ! grep -q "Resuming from" resume5.log; then
@@ -135,4 +146,6 @@ if grep -q "changed since its run: it runs anew" resume5.log && ! grep -q "Resum
 else
   fail "changed parameters were not noticed"
 fi
+grep -q "mesh.bin was made from other meshing parameters" resume5.log ||
+  fail "the changed edge size did not mesh again"
 exit $failures

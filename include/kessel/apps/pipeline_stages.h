@@ -49,6 +49,13 @@ namespace kessel::apps
   std::string
   changed_stage_outputs(const std::string &directory,
                         const StageRecord &record);
+
+  /// The lines of @p parameter_text (a ShortPRM print) that a 3D mesh is
+  /// made from: the sections `Built-in model`, `Meshing` and
+  /// `Navier-Stokes / Mesh` (the key of the pipeline's kept mesh, so that a
+  /// change of the time step does not mesh again).
+  std::string
+  mesh_parameter_text(const std::string &parameter_text);
 } // namespace kessel::apps
 
 #endif

@@ -37,6 +37,15 @@ namespace kessel::threed
     network::LengthUnit      length_unit;
     network::BuiltinGeometry geometry;
     network::MeshingOptions  meshing;
+    /// Where a mesh this source is meshed into (a built-in model or a faced
+    /// surface) is kept, with the fingerprint of @p cache_parameters and of
+    /// the geometry files; a kept mesh made from the same is read instead
+    /// of meshing again (the pipeline's starts and resumes share one
+    /// mesh). Empty: not kept.
+    std::string cache_file;
+    /// The text of the parameters the mesh is made from (the pipeline's
+    /// `Built-in model`, `Meshing` and `Navier-Stokes/Mesh` sections).
+    std::string cache_parameters;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
@@ -61,6 +70,9 @@ namespace kessel::threed
     bool                                                    simplex = true;
     /// Warnings about the input (an implausible length unit), rank 0 only.
     std::vector<std::string> warnings;
+    /// How the mesh was found in the cache file, or why it was not (rank
+    /// 0 only; empty without a cache file).
+    std::string cache_note;
   };
 
   /// Builds the mesh on @p comm (rank 0 reads or meshes, then broadcasts).
