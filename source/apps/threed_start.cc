@@ -26,12 +26,15 @@ namespace kessel::apps
     {
       std::string         parameters;
       std::vector<double> values, capacitors;
+      /// The states of the other outlet networks (coronaries), in the
+      /// order of their cap names.
+      std::vector<double> network_states;
 
       template <class Archive>
       void
       serialize(Archive &archive, const unsigned int)
       {
-        archive &parameters &values &capacitors;
+        archive &parameters &values &capacitors &network_states;
       }
     };
 
@@ -225,6 +228,15 @@ namespace kessel::apps
     for (const auto &[id, model] : simulation.outlets)
       if (auto *rcr = dynamic_cast<coupling::RCROutlet *>(model.get()))
         rcrs[faces.at(id).name] = rcr;
+    std::map<std::string, coupling::LinearNetworkOutlet *> networks;
+    unsigned int                                           n_network_states = 0;
+    for (const auto &[id, model] : simulation.outlets)
+      if (auto *network =
+            dynamic_cast<coupling::LinearNetworkOutlet *>(model.get()))
+        {
+          networks[faces.at(id).name] = network;
+          n_network_states += network->state().size();
+        }
     std::map<std::string, double> pc;
     for (const auto &[name, rcr] : rcrs)
       pc[name] = rcr->capacitor_pressure();
@@ -312,6 +324,7 @@ namespace kessel::apps
     const auto         &serial = simulation.mesh.serial;
     std::vector<double> values(4 * serial.points.size());
     std::vector<double> capacitors(rcrs.size());
+    std::vector<double> network_states(n_network_states);
     base::on_root(comm, [&]() {
       const auto options = oned_start_options();
       // The finished 1D stage of an interrupted pipeline: its record, if it
@@ -321,13 +334,15 @@ namespace kessel::apps
       if (resume_stages && read_start_record(record_file, record) &&
           record.parameters == base::fingerprint(used_parameters) &&
           record.values.size() == values.size() &&
-          record.capacitors.size() == capacitors.size())
+          record.capacitors.size() == capacitors.size() &&
+          record.network_states.size() == network_states.size())
         {
           log << "Initial condition: the 1D start in " << record_file
               << " (centreline, 1D model, periodic 1D run and map done by "
                  "the interrupted run), not recomputed\n";
-          values     = record.values;
-          capacitors = record.capacitors;
+          values         = record.values;
+          capacitors     = record.capacitors;
+          network_states = record.network_states;
           return;
         }
       const auto start = initial::compute_oned_start(
@@ -351,15 +366,32 @@ namespace kessel::apps
                                          name + "'."));
           capacitors[k++] = p->second;
         }
-      record.parameters = base::fingerprint(used_parameters);
-      record.values     = values;
-      record.capacitors = capacitors;
+      // Every state of a coronary (or other linear network) outlet from
+      // its 1D twin.
+      k = 0;
+      for (const auto &[name, network] : networks)
+        {
+          const auto x = start.outlet_states.find(name);
+          AssertThrow(x != start.outlet_states.end() &&
+                        x->second.size() == network->state().size(),
+                      dealii::ExcMessage("Initial condition: the 1D model "
+                                         "has no outlet network '" +
+                                         name + "' of the 3D model's kind."));
+          for (const double v : x->second)
+            network_states[k++] = v;
+        }
+      record.parameters     = base::fingerprint(used_parameters);
+      record.values         = values;
+      record.capacitors     = capacitors;
+      record.network_states = network_states;
       base::write_record_file(record_file, base::serialise(record));
       // The record replaces the 1D run's checkpoints.
       base::remove_checkpoint_files(options.output_directory);
     });
     MPI_Bcast(values.data(), values.size(), MPI_DOUBLE, 0, comm);
     MPI_Bcast(capacitors.data(), capacitors.size(), MPI_DOUBLE, 0, comm);
+    MPI_Bcast(
+      network_states.data(), network_states.size(), MPI_DOUBLE, 0, comm);
     std::vector<dealii::Tensor<1, 4>> fields(serial.points.size());
     for (std::size_t j = 0; j < fields.size(); ++j)
       for (unsigned int c = 0; c < 4; ++c)
@@ -371,8 +403,18 @@ namespace kessel::apps
         pc[name] = capacitors[k++];
         rcr->set_capacitor_pressure(pc[name]);
       }
+    k = 0;
+    for (const auto &[name, network] : networks)
+      {
+        dealii::Vector<double> x(network->state().size());
+        for (auto &v : x)
+          v = network_states[k++];
+        network->set_state(x);
+      }
     log << "Initial condition: the periodic 1D solution mapped onto the "
-           "mesh; capacitor pressures from the 1D outlets\n";
+           "mesh; capacitor pressures"
+        << (networks.empty() ? "" : " and outlet network states")
+        << " from the 1D outlets\n";
     return pc;
   }
 } // namespace kessel::apps

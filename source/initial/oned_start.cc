@@ -51,6 +51,7 @@ namespace kessel::initial
     start.oned_periodic =
       summary.periodicity != nullptr && summary.periodicity->converged;
     start.capacitor_pressures = summary.final_capacitor_pressures;
+    start.outlet_states       = summary.final_outlet_states;
 
     timer.restart();
     start.map         = map_centerline(mesh, centerline);

@@ -3,6 +3,7 @@
 
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/checkpoint_file.h>
+#include <kessel/coupling/linear_outlet.h>
 #include <kessel/lumped/generalized_alpha.h>
 #include <kessel/oned/field_output.h>
 #include <kessel/oned/simulation.h>
@@ -149,9 +150,8 @@ namespace kessel::oned
                       std::to_string(period) + " s."));
         std::vector<periodicity::Monitor::Outlet> outlets;
         for (const auto &o : system.outlets())
-          if (const auto *rcr =
-                dynamic_cast<const coupling::RCROutlet *>(o.model.get()))
-            outlets.push_back({o.name, rcr->parameters});
+          if (o.periodic)
+            outlets.push_back({o.name, *o.periodic});
         monitor = std::make_unique<periodicity::Monitor>(
           outlets, period, options.until_periodic_tolerance);
       }
@@ -179,8 +179,7 @@ namespace kessel::oned
         {
           std::vector<double> qr, pr;
           for (std::size_t i = 0; i < system.outlets().size(); ++i)
-            if (dynamic_cast<const coupling::RCROutlet *>(
-                  system.outlets()[i].model.get()))
+            if (system.outlets()[i].periodic)
               {
                 qr.push_back(q[i]);
                 pr.push_back(p[i]);
@@ -213,14 +212,13 @@ namespace kessel::oned
             std::istringstream in(c.outlets[k]);
             system.outlets()[k].model->load(in);
           }
-        // The monitor sees the history again: its RCR outlets' columns.
+        // The monitor sees the history again: its watched outlets' columns.
         for (std::size_t t = 0; t < c.times.size(); ++t)
           {
             times.push_back(c.times[t]);
             std::vector<double> qr, pr;
             for (std::size_t i = 0; i < system.outlets().size(); ++i)
-              if (dynamic_cast<const coupling::RCROutlet *>(
-                    system.outlets()[i].model.get()))
+              if (system.outlets()[i].periodic)
                 {
                   qr.push_back(outlet_values[t][2 * i]);
                   pr.push_back(outlet_values[t][2 * i + 1]);
@@ -357,6 +355,11 @@ namespace kessel::oned
       if (const auto *rcr =
             dynamic_cast<const coupling::RCROutlet *>(o.model.get()))
         summary.final_capacitor_pressures[o.name] = rcr->capacitor_pressure();
+      else if (const auto *network =
+                 dynamic_cast<const coupling::LinearNetworkOutlet *>(
+                   o.model.get()))
+        summary.final_outlet_states[o.name] =
+          std::vector<double>(network->state().begin(), network->state().end());
     write_dat_files(options.output_directory, system, saved);
     if (options.write_vtu || model.output_format != "TEXT")
       {

@@ -2,7 +2,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/grid/grid_generator.h>
 
-#include <kessel/coupling/lumped_outlet.h>
+#include <kessel/coupling/linear_outlet.h>
 #include <kessel/lumped/coronary.h>
 #include <kessel/oned/system.h>
 
@@ -133,7 +133,9 @@ namespace kessel::oned
 
     /// The outlet model of a segment's outlet condition and table.
     std::unique_ptr<coupling::OutletModel>
-    make_outlet(const Segment &segment, const Model &model)
+    make_outlet(const Segment                           &segment,
+                const Model                             &model,
+                std::optional<periodicity::OutletModel> &periodic)
     {
       const std::string &type  = segment.outlet_condition;
       const std::string  where = "segment '" + segment.name + "' (" + type +
@@ -185,6 +187,7 @@ namespace kessel::oned
                           dealii::ExcMessage(where + ": Rp >= 0, C > 0 and "
                                                      "Rd > 0 are required."));
             }
+          periodic = periodicity::OutletModel(p);
           // The capacitor starts discharged to the reference pressure of
           // the wall law (as in svOneDSolver).
           return std::make_unique<coupling::RCROutlet>(
@@ -218,19 +221,12 @@ namespace kessel::oned
                                                  "Ca, Cc > 0 are required."));
           p.Pim = t.size() == 1 ? base::TimeSeries(v[0]) :
                                   base::TimeSeries(t, v, where);
-          // The coronary is the 0D solver's block, driven by the 1D flow.
-          auto               network = std::make_unique<lumped::Network>();
-          const unsigned int c =
-            network->add_connection("outlet of segment " + segment.name);
-          auto &source =
-            dynamic_cast<coupling::CoupledFlow &>(network->add_block(
-              std::make_unique<coupling::CoupledFlow>("flow"), {}, {c}));
-          network->add_block(
-            std::make_unique<lumped::CoronaryBC>(segment.name, p), {c}, {});
-          network->finalize();
-          return std::make_unique<coupling::LumpedOutlet>(std::move(network),
-                                                          source,
-                                                          c);
+          // Stepped exactly for a flow linear over the step, as in 3D; both
+          // capacitors start at rest (at P_v).
+          periodic          = periodicity::OutletModel::make_coronary(p);
+          const auto system = periodic->linear_system();
+          return std::make_unique<coupling::LinearNetworkOutlet>(
+            system, system.steady_state(0., system.sources_at(0.)));
         }
       AssertThrow(false,
                   dealii::ExcMessage(where + ": the outlet condition '" + type +
@@ -354,7 +350,12 @@ namespace kessel::oned
                       "one of a boundary condition or a joint (it has " +
                       std::to_string(out_ends) + ")."));
         if (has_bc)
-          outlet_list.push_back({seg.name, s, make_outlet(seg, model)});
+          {
+            std::optional<periodicity::OutletModel> periodic;
+            auto outlet_model = make_outlet(seg, model, periodic);
+            outlet_list.push_back(
+              {seg.name, s, std::move(outlet_model), periodic});
+          }
       }
 
     // Rows replaced by conditions, and the exact matrix structure.

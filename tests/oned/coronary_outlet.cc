@@ -1,18 +1,138 @@
 // A rigid tube with a CORONARY outlet (svOneDSolver's table layout: Ra1,
-// Ra2, Ca, Cc, Rv1, P_v, then the intramyocardial pressure), driven by a
-// steady flow: the 0D coronary block, coupled through
-// coupling::LumpedOutlet, must settle at P_out = Q (Ra1 + Ra2 + Rv1) + P_v
-// and P_in = P_out + Q 8 pi mu L / A^2.
+// Ra2, Ca, Cc, Rv1, P_v, then the intramyocardial pressure):
+// - driven by a steady flow, it must settle at
+//   P_out = Q (Ra1 + Ra2 + Rv1) + P_v and P_in = P_out + Q 8 pi mu L / A^2;
+// - driven by a pulsatile flow with a pulsatile Pim(t), from rest, for one
+//   cycle: the outlet pressure of outlets.csv against the coronary circuit
+//   integrated here, independently (RK4, 200 substeps per 1D step, driven
+//   by the 1D outlet flow of outlets.csv linear between steps), within 1e-6
+//   of the pressure range (Kessel steps the circuit exactly for a flow
+//   linear over a step, coupling::LinearNetworkOutlet, as in 3D).
 
 #include <kessel/oned/dat_file.h>
 #include <kessel/oned/simulation.h>
 #include <kessel/oned/svoned_reader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <vector>
+
+namespace
+{
+  /// A left-ventricle-like intramyocardial pressure (dyn/cm^2), T = 1 s.
+  double
+  pim(const double t)
+  {
+    const double s = t - std::floor(t);
+    return s < 0.4 ? 6.e4 * std::pow(std::sin(M_PI * s / 0.4), 2) : 0.;
+  }
+
+  /// The pulsatile part: the largest difference to the independent
+  /// integration, relative to the outlet pressure range.
+  void
+  pulsatile()
+  {
+    auto         model = kessel::oned::read_svoned(std::string(KESSEL_DATA) +
+                                           "/svoned/cases/tube_r.in");
+    const double Ra1 = 30., Ra2 = 40., Ca = 1e-4, Cc = 2e-4, Rv1 = 30.,
+                 Pv                    = 500.;
+    model.segments[0].outlet_condition = "CORONARY";
+    model.segments[0].outlet_table     = "COR";
+    auto &cor                          = model.tables["COR"];
+    cor = {{-6., Ra1}, {-5., Ra2}, {-4., Ca}, {-3., Cc}, {-2., Rv1}, {-1., Pv}};
+    // Pim's samples every 0.01 s: linear between them, as the integration
+    // below interpolates it.
+    for (unsigned int k = 0; k <= 100; ++k)
+      cor.emplace_back(0.01 * k, pim(0.01 * k));
+    auto &inflow = model.tables[model.options.inlet_table];
+    inflow.clear();
+    for (unsigned int k = 0; k <= 100; ++k)
+      {
+        const double t = 0.01 * k;
+        inflow.emplace_back(t, 100. + 60. * std::sin(2. * M_PI * t));
+      }
+    model.options.max_steps = 1000;
+    kessel::oned::RunOptions options;
+    options.output_directory = "coronary_pulsatile";
+    std::ostringstream log;
+    kessel::oned::run(model, options, log);
+
+    // outlets.csv: time, Q_seg0, p_seg0.
+    std::ifstream       in("coronary_pulsatile/outlets.csv");
+    std::string         line;
+    std::vector<double> t, q, p;
+    std::getline(in, line);
+    while (std::getline(in, line))
+      {
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream row(line);
+        double             a, b, c;
+        row >> a >> b >> c;
+        t.push_back(a);
+        q.push_back(b);
+        p.push_back(c);
+      }
+    auto pim_linear = [](const double time) {
+      const double s = time - std::floor(time);
+      const int    k = std::min(99, static_cast<int>(s / 0.01));
+      const double w = (s - 0.01 * k) / 0.01;
+      return (1. - w) * pim(0.01 * k) + w * pim(0.01 * (k + 1));
+    };
+    // Ca dPa/dt = Q - (Pa - Pb)/Ra2, Cc d(Pb - Pim)/dt = (Pa - Pb)/Ra2 -
+    // (Pb - Pv)/Rv1, P = Pa + Ra1 Q; at rest at t = 0.
+    auto f =
+      [&](const double time, const double Q, const double Pa, const double z) {
+        const double Pb = z + pim_linear(time);
+        return std::make_pair((Q - (Pa - Pb) / Ra2) / Ca,
+                              ((Pa - Pb) / Ra2 - (Pb - Pv) / Rv1) / Cc);
+      };
+    double Pa = Pv, z = Pv - pim_linear(t[0]);
+    double worst = 0., low = 1e300, high = -1e300;
+    for (std::size_t n = 0; n + 1 < t.size(); ++n)
+      {
+        const unsigned int m = 200;
+        const double       h = (t[n + 1] - t[n]) / m;
+        auto               Q = [&](const double s) {
+          return q[n] + (q[n + 1] - q[n]) * (s - t[n]) / (t[n + 1] - t[n]);
+        };
+        for (unsigned int k = 0; k < m; ++k)
+          {
+            const double s  = t[n] + k * h;
+            const auto   k1 = f(s, Q(s), Pa, z);
+            const auto   k2 = f(s + h / 2,
+                              Q(s + h / 2),
+                              Pa + h / 2 * k1.first,
+                              z + h / 2 * k1.second);
+            const auto   k3 = f(s + h / 2,
+                              Q(s + h / 2),
+                              Pa + h / 2 * k2.first,
+                              z + h / 2 * k2.second);
+            const auto   k4 =
+              f(s + h, Q(s + h), Pa + h * k3.first, z + h * k3.second);
+            Pa += h / 6 * (k1.first + 2 * k2.first + 2 * k3.first + k4.first);
+            z +=
+              h / 6 * (k1.second + 2 * k2.second + 2 * k3.second + k4.second);
+          }
+        const double P = Pa + Ra1 * q[n + 1];
+        worst          = std::max(worst, std::abs(P - p[n + 1]));
+        low            = std::min(low, p[n + 1]);
+        high           = std::max(high, p[n + 1]);
+      }
+    std::cout << "pulsatile flow and Pim(t), " << t.size() - 1
+              << " steps: the outlet pressure (range "
+              << std::lround(high - low)
+              << " dyn/cm^2) equals the independently integrated coronary "
+                 "within 1e-6 of the range: "
+              << (worst < 1e-6 * (high - low) ? "yes" : "no") << '\n';
+    std::cerr << "largest difference " << worst / (high - low)
+              << " of the range\n";
+  }
+} // namespace
+
+
 
 int
 main()
@@ -48,4 +168,5 @@ main()
                   "yes" :
                   "no")
             << '\n';
+  pulsatile();
 }

@@ -43,9 +43,12 @@ namespace kessel::initial
     std::vector<dealii::Tensor<1, 4>> fields;
     /// The 1D outlets' capacitor pressures (dyn/cm^2) by cap name.
     std::map<std::string, double> capacitor_pressures;
-    unsigned int                  oned_cycles   = 0;
-    bool                          oned_periodic = false;
-    double                        oned_seconds = 0., map_seconds = 0.;
+    /// The states of the other outlet networks (a coronary's P_Ca and
+    /// dP_Cc, dyn/cm^2) by cap name.
+    std::map<std::string, std::vector<double>> outlet_states;
+    unsigned int                               oned_cycles   = 0;
+    bool                                       oned_periodic = false;
+    double oned_seconds = 0., map_seconds = 0.;
   };
 
   /**

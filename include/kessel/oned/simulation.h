@@ -14,8 +14,8 @@ namespace kessel::oned
 {
   struct RunOptions
   {
-    /// Run cycle by cycle until every RCR outlet is periodic (0: run
-    /// SOLVEROPTIONS' maxSteps).
+    /// Run cycle by cycle until every RCR and coronary outlet is periodic (0:
+    /// run SOLVEROPTIONS' maxSteps).
     double       until_periodic_tolerance = 0.;
     unsigned int maximum_cycles           = 100;
     /**
@@ -59,6 +59,9 @@ namespace kessel::oned
     /// starts from it (initial::OneDInitialCondition).
     std::vector<SegmentSolution>  final_solution;
     std::map<std::string, double> final_capacitor_pressures;
+    /// The states of every other linear outlet network (a coronary's
+    /// P_Ca and dP_Cc, dyn/cm^2) by outlet name.
+    std::map<std::string, std::vector<double>> final_outlet_states;
   };
 
   /**

@@ -9,8 +9,10 @@
 #include <kessel/coupling/outlet_model.h>
 #include <kessel/lumped/dae_system.h>
 #include <kessel/oned/model.h>
+#include <kessel/periodicity/outlet_model.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +84,9 @@ namespace kessel::oned
       std::string                            name;
       unsigned int                           segment;
       std::unique_ptr<coupling::OutletModel> model;
+      /// The outlet's 0D model for the run-until-periodic monitor (RCR and
+      /// coronary; none for resistance and pressure).
+      std::optional<periodicity::OutletModel> periodic;
     };
     const std::vector<Outlet> &
     outlets() const;
