@@ -21,15 +21,18 @@ namespace kessel::apps
       prm,
       "Every cap except the inlet, by name: `cap: RCR Rp C Rd [Pd]; cap: "
       "RESISTANCE R [Pd]; cap: PRESSURE P; cap: CORONARY Ra1 Ra2 Rv1 Ca Cc "
-      "PIM_FILE [P_v]` (dyn s/cm^5, cm^5/dyn, dyn/cm^2; PIM_FILE the "
-      "intramyocardial pressure table `t Pim` in s and dyn/cm^2, relative to "
-      "the parameter file, periodic); coupled implicitly.");
+      "PIM_FILE [P_v]; cap: LPN NETWORK.json [INLET]` (dyn s/cm^5, "
+      "cm^5/dyn, dyn/cm^2; PIM_FILE the intramyocardial pressure table `t "
+      "Pim` in s and dyn/cm^2, periodic; NETWORK.json a linear svZeroDSolver "
+      "network in CGS whose FLOW condition INLET takes the cap flow, its "
+      "tables periodic with the inflow; files relative to the parameter "
+      "file); coupled implicitly.");
     prm.declare_entry(
       "Run until periodic",
       "false",
       dealii::Patterns::Bool(),
       "Run cycle by cycle (the period of the inflow File, a "
-      "whole number of time steps) until every RCR and coronary outlet's "
+      "whole number of time steps) until every RCR, coronary and LPN outlet's "
       "asymptotic error (and flow cyclic error) is below "
       "the periodicity tolerance, instead of Number of time "
       "steps; the last cycle is then written as the "

@@ -29,7 +29,7 @@ namespace kessel::apps
   namespace
   {
     std::shared_ptr<coupling::OutletModel>
-    outlet_model(const network::OutletCondition &c)
+    outlet_model(const network::OutletCondition &c, const double period)
     {
       if (c.type == "RESISTANCE")
         return std::make_shared<coupling::ResistanceOutlet>(
@@ -37,12 +37,14 @@ namespace kessel::apps
       if (c.type == "PRESSURE")
         return std::make_shared<coupling::PressureOutlet>(
           base::TimeSeries(c.values[0]));
-      if (c.type == "CORONARY")
+      if (c.type == "CORONARY" || c.type == "LPN")
         {
-          // Stepped exactly; both capacitors start at P_v (at rest).
+          // Stepped exactly; every state starts at rest (Q = 0).
           const auto system =
-            periodicity::OutletModel::make_coronary(c.coronary())
-              .linear_system();
+            c.type == "LPN" ?
+              c.network(period) :
+              periodicity::OutletModel::make_coronary(c.coronary())
+                .linear_system();
           return std::make_shared<coupling::LinearNetworkOutlet>(
             system, system.steady_state(0., system.sources_at(0.)));
         }
@@ -136,7 +138,9 @@ namespace kessel::apps
       if (info.type == network::FaceType::cap && id != inlet_id)
         {
           simulation->outlets[id] =
-            outlet_model(outlet_conditions.at(info.name));
+            outlet_model(outlet_conditions.at(info.name),
+                         inflow_table.is_constant() ? 0. :
+                                                      inflow_table.period());
           solver.set_outlet(id, simulation->outlets[id]);
         }
     solver.setup();
@@ -219,6 +223,13 @@ namespace kessel::apps
                 outlets.push_back({c->first, c->second.rcr()});
                 monitored.push_back(k);
               }
+            else if (c != outlet_conditions.end() && c->second.type == "LPN")
+              {
+                outlets.push_back({c->first,
+                                   periodicity::OutletModel::make_network(
+                                     c->second.network(period), period)});
+                monitored.push_back(k);
+              }
             else if (c != outlet_conditions.end() &&
                      c->second.type == "CORONARY")
               {
@@ -237,7 +248,7 @@ namespace kessel::apps
         if (outlet_acceleration == "surrogate-newton" && !only_rcrs)
           print << "Warning: the surrogate-Newton outlet step acts on RCR "
                    "outlets only; it is not applied to this model with "
-                   "coronary outlets\n";
+                   "coronary or LPN outlets\n";
         if (outlet_acceleration == "surrogate-newton" && !outlets.empty() &&
             only_rcrs)
           {

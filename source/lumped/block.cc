@@ -60,6 +60,13 @@ namespace kessel::lumped
   }
 
 
+  std::vector<const base::TimeSeries *>
+  Block::time_tables() const
+  {
+    return {};
+  }
+
+
 
   void
   Block::initialize(const double,

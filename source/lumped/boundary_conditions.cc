@@ -61,4 +61,28 @@ namespace kessel::lumped
     a.linear_y(0, Q, -evaluate(resistance, time));
     a.residual(0, -evaluate(distal_pressure, time));
   }
+
+
+
+  std::vector<const base::TimeSeries *>
+  FlowBC::time_tables() const
+  {
+    return {&flow};
+  }
+
+
+
+  std::vector<const base::TimeSeries *>
+  PressureBC::time_tables() const
+  {
+    return {&pressure};
+  }
+
+
+
+  std::vector<const base::TimeSeries *>
+  ResistanceBC::time_tables() const
+  {
+    return {&resistance, &distal_pressure};
+  }
 } // namespace kessel::lumped

@@ -69,4 +69,12 @@ namespace kessel::lumped
                p.Ram * p.Cim * p.Pv -
                  p.Cim * (p.Rv + p.Ram) * (Pim + P_Cim_0 - Pim_0));
   }
+
+
+
+  std::vector<const base::TimeSeries *>
+  CoronaryBC::time_tables() const
+  {
+    return {&parameters.Pim};
+  }
 } // namespace kessel::lumped

@@ -167,4 +167,12 @@ namespace kessel::lumped
     a.residual(1, parameters.distal_pressure_at(time));
     a.linear_ydot(1, P_c, -Rd * C);
   }
+
+
+
+  std::vector<const base::TimeSeries *>
+  WindkesselBC::time_tables() const
+  {
+    return {&parameters.distal_pressure_table};
+  }
 } // namespace kessel::lumped

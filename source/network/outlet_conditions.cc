@@ -4,6 +4,7 @@
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/text_file.h>
 #include <kessel/base/time_series.h>
+#include <kessel/lumped/linear_network.h>
 #include <kessel/network/outlet_conditions.h>
 
 #include <algorithm>
@@ -50,6 +51,16 @@ namespace kessel::network
 
 
 
+  lumped::LinearOutlet
+  OutletCondition::network(const double period) const
+  {
+    AssertThrow(type == "LPN",
+                dealii::ExcMessage(origin + ": not an LPN condition."));
+    return lumped::read_linear_outlet_network(lpn_file, lpn_inlet, period);
+  }
+
+
+
   base::TimeSeries
   OutletCondition::distal_pressure() const
   {
@@ -81,11 +92,23 @@ namespace kessel::network
     void
     finish(OutletCondition &c, const std::string &where)
     {
+      if (c.type == "LPN")
+        {
+          AssertThrow(c.values.empty() && !c.lpn_file.empty(),
+                      dealii::ExcMessage(where + ": LPN needs an svZeroDSolver "
+                                                 "JSON file [and its inlet "
+                                                 "FLOW condition]."));
+          AssertThrow(std::filesystem::is_regular_file(c.lpn_file),
+                      dealii::ExcMessage(where + ": the LPN file " +
+                                         c.lpn_file + " does not exist."));
+          c.origin = where;
+          return;
+        }
       const std::size_t n = n_values(c.type);
       AssertThrow(n > 0,
                   dealii::ExcMessage(where +
                                      ": the type must be RCR, RESISTANCE, "
-                                     "PRESSURE or CORONARY, not '" +
+                                     "PRESSURE, CORONARY or LPN, not '" +
                                      c.type + "'."));
       AssertThrow(c.values.size() == n ||
                     (c.values.size() == n + 1 && c.type != "PRESSURE"),
@@ -162,8 +185,22 @@ namespace kessel::network
         const std::string where = "Outlet conditions, cap '" + name + "'";
         std::string       word;
         while (in >> word)
-          if (c.type == "CORONARY" && c.values.size() == 5 &&
-              c.pim_times.empty())
+          if (c.type == "LPN")
+            {
+              // The network file (relative to the parameter file), then
+              // its inlet.
+              AssertThrow(c.lpn_inlet.empty(),
+                          dealii::ExcMessage(where + ": LPN takes FILE.json "
+                                                     "[INLET], not more."));
+              if (c.lpn_file.empty())
+                c.lpn_file = directory.empty() || word.front() == '/' ?
+                               word :
+                               directory + "/" + word;
+              else
+                c.lpn_inlet = word;
+            }
+          else if (c.type == "CORONARY" && c.values.size() == 5 &&
+                   c.pim_times.empty())
             {
               // The Pim(t) table's file, relative to the parameter file.
               const auto table = base::read_time_series(
@@ -250,7 +287,8 @@ namespace kessel::network
                        filename);
     AssertThrow(root.is_object() &&
                   (root.contains("rcr") || root.contains("resistance") ||
-                   root.contains("pressure") || root.contains("coronary")),
+                   root.contains("pressure") || root.contains("coronary") ||
+                   root.contains("lpn")),
                 dealii::ExcMessage(
                   filename +
                   ": expected Kessel's outlet conditions layout {\"rcr\": "
@@ -262,7 +300,8 @@ namespace kessel::network
            {"rcr", "RCR"},
            {"resistance", "RESISTANCE"},
            {"pressure", "PRESSURE"},
-           {"coronary", "CORONARY"}})
+           {"coronary", "CORONARY"},
+           {"lpn", "LPN"}})
       {
         if (!root.contains(block))
           continue;
@@ -282,6 +321,20 @@ namespace kessel::network
                 c.values.push_back(json_number(values, key, where));
             else if (type == "RESISTANCE")
               c.values.push_back(json_number(values, "R", where));
+            else if (type == "LPN")
+              {
+                AssertThrow(values.contains("file") &&
+                              values.at("file").is_string(),
+                            dealii::ExcMessage(where + ": the network \"file\" "
+                                                       "is missing."));
+                c.lpn_file = values.at("file").get<std::string>();
+                if (c.lpn_file.front() != '/')
+                  c.lpn_file =
+                    (std::filesystem::path(filename).parent_path() / c.lpn_file)
+                      .string();
+                if (values.contains("inlet") && values.at("inlet").is_string())
+                  c.lpn_inlet = values.at("inlet").get<std::string>();
+              }
             else if (type == "CORONARY")
               {
                 for (const char *key : {"Ra1", "Ra2", "Rv1", "Ca", "Cc"})
@@ -347,6 +400,10 @@ namespace kessel::network
           distal(c, entry);
           root["resistance"][name] = entry;
         }
+      else if (c.type == "LPN")
+        root["lpn"][name] = {{"file",
+                              std::filesystem::absolute(c.lpn_file).string()},
+                             {"inlet", c.lpn_inlet}};
       else if (c.type == "CORONARY")
         root["coronary"][name] = {{"Ra1", c.values[0]},
                                   {"Ra2", c.values[1]},

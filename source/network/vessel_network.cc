@@ -139,6 +139,12 @@ namespace kessel::network
       AssertThrow(c != p.outlets.end(),
                   dealii::ExcMessage("Outlet conditions: the outlet cap '" +
                                      cap + "' has no condition."));
+      AssertThrow(c->second.type != "LPN",
+                  dealii::ExcMessage(
+                    "Outlet conditions: the outlet cap '" + cap +
+                    "' is an LPN network, which the reduced (1D and 0D) "
+                    "models cannot hold yet: start its 3D run from zero or "
+                    "steady."));
       return c->second;
     }
   } // namespace

@@ -119,6 +119,7 @@ namespace kessel::periodicity
                 ++row.n_resistance;
                 break;
               case OutletModel::Type::coronary:
+              case OutletModel::Type::network:
                 ++row.n_coronary;
                 break;
             }

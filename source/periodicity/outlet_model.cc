@@ -37,6 +37,36 @@ namespace kessel::periodicity
 
 
 
+  OutletModel
+  OutletModel::make_network(const lumped::LinearOutlet &system,
+                            const double                period)
+  {
+    OutletModel m;
+    m.type    = Type::network;
+    m.network = std::make_shared<const lumped::LinearOutlet>(system);
+    // The mean of the sources over a period (linear between their kinks):
+    // a linear network's periodic mean pressure is its steady pressure at
+    // the mean flow and mean sources.
+    std::vector<double> t = {0.};
+    for (const double k : system.kinks_in(0., period))
+      t.push_back(k);
+    t.push_back(period);
+    std::vector<double> mean(system.sources_at(0.).size(), 0.);
+    for (std::size_t i = 0; i + 1 < t.size(); ++i)
+      {
+        const auto a = system.sources_at(t[i]), b = system.sources_at(t[i + 1]);
+        for (std::size_t j = 0; j < mean.size(); ++j)
+          mean[j] += 0.5 * (a[j] + b[j]) * (t[i + 1] - t[i]) / period;
+      }
+    const double p0 = system.output(system.steady_state(0., mean), 0., mean);
+    const double p1 = system.output(system.steady_state(1., mean), 1., mean);
+    m.network_distal_pressure = p0;
+    m.network_resistance      = p1 - p0;
+    return m;
+  }
+
+
+
   std::string
   OutletModel::type_name() const
   {
@@ -48,6 +78,8 @@ namespace kessel::periodicity
           return "resistance";
         case Type::coronary:
           return "coronary";
+        case Type::network:
+          return "LPN";
       }
     return "";
   }
@@ -69,6 +101,8 @@ namespace kessel::periodicity
           if (coronary.Ram == 0.)
             return {(coronary.Ca + coronary.Cim) * coronary.Rv};
           return linear_system().time_constants();
+        case Type::network:
+          return network->time_constants();
       }
     return {};
   }
@@ -95,6 +129,8 @@ namespace kessel::periodicity
           return resistance;
         case Type::coronary:
           return coronary.Ra + coronary.Ram + coronary.Rv;
+        case Type::network:
+          return network_resistance;
       }
     return 0.;
   }
@@ -112,6 +148,8 @@ namespace kessel::periodicity
           return pressure;
         case Type::coronary:
           return coronary.Pv;
+        case Type::network:
+          return network_distal_pressure;
       }
     return 0.;
   }
@@ -137,6 +175,8 @@ namespace kessel::periodicity
   lumped::LinearOutlet
   OutletModel::linear_system() const
   {
+    if (type == Type::network)
+      return *network;
     lumped::LinearOutlet l;
     switch (type)
       {
@@ -228,6 +268,8 @@ namespace kessel::periodicity
                                    type_name() + " outlet is not computed."));
     if (type == Type::coronary)
       return linear_system().periodic_pressure(times, flow);
+    if (type == Type::network)
+      return network->periodic_pressure(times, flow);
     std::vector<double> p(flow.size());
     if (type == Type::resistance)
       {
@@ -277,6 +319,11 @@ namespace kessel::periodicity
                         dealii::ExcMessage(m.str()));
             return;
           }
+        case Type::network:
+          AssertThrow(network != nullptr,
+                      dealii::ExcMessage("LPN outlet '" + name +
+                                         "': no network."));
+          return;
       }
   }
 } // namespace kessel::periodicity

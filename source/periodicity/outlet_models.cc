@@ -2,11 +2,13 @@
 
 #include <kessel/base/error_context.h>
 #include <kessel/base/text_file.h>
+#include <kessel/lumped/linear_network.h>
 #include <kessel/lumped/svzerod_reader.h>
 #include <kessel/periodicity/outlet_models.h>
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -61,8 +63,9 @@ namespace kessel::periodicity
       return root.at(key);
     };
     const json rcr = block("rcr"), resistance = block("resistance"),
-               coronary = block("coronary");
-    AssertThrow(!rcr.empty() || !resistance.empty() || !coronary.empty(),
+               coronary = block("coronary"), lpn = block("lpn");
+    AssertThrow(!rcr.empty() || !resistance.empty() || !coronary.empty() ||
+                  !lpn.empty(),
                 dealii::ExcMessage(
                   filename + ": expected {\"period_s\": T, \"rcr\": {outlet: "
                              "{Rp, C, Rd, Po}}, \"resistance\": {outlet: {R, "
@@ -147,6 +150,27 @@ namespace kessel::periodicity
                                    values.at("Pim").get<std::vector<double>>(),
                                    filename + ": " + where + " (Pim)");
         add(name, OutletModel::make_coronary(p));
+      }
+    for (const auto &[name, values] : lpn.items())
+      {
+        // An svZeroDSolver network seen from its inlet, relative to this
+        // file.
+        const std::string where = "LPN outlet '" + name + "'";
+        AssertThrow(values.contains("file") && values.at("file").is_string(),
+                    dealii::ExcMessage(filename + ": " + where +
+                                       ": the network \"file\" is missing."));
+        std::string file = values.at("file").get<std::string>();
+        if (file.front() != '/')
+          file =
+            (std::filesystem::path(filename).parent_path() / file).string();
+        const std::string inlet =
+          values.contains("inlet") && values.at("inlet").is_string() ?
+            values.at("inlet").get<std::string>() :
+            "";
+        add(name,
+            OutletModel::make_network(
+              lumped::read_linear_outlet_network(file, inlet, models.period),
+              models.period));
       }
     return models;
   }

@@ -14,7 +14,12 @@
 # - outlet_bcs.json carries the coronary (svZeroDSolver's bc_values) and
 #   `kessel periodicity` analyses it: tau/T and a pointwise error of the
 #   limit cycle;
-# - run until periodic, the run's monitor watches the coronary.
+# - run until periodic, the run's monitor watches the coronary;
+# - the same coronary as an LPN outlet (`cap: LPN coronary.json`, an
+#   svZeroDSolver network FLOW -> vessel (R = 0) -> CORONARY, reduced by
+#   lumped::linear_outlet_of_network to other states): outlets.csv equal to
+#   the CORONARY run's within 1e-8, and `kessel periodicity` of its
+#   outlet_bcs.json gives the same tau/T.
 # usage: coronary_outlet.sh KESSEL
 set -u
 kessel=$1
@@ -120,5 +125,30 @@ if grep -q "Periodic after [0-9]* cardiac cycles" periodic.log &&
   echo "ok: $(grep -o 'Periodic after [0-9]* cardiac cycles' periodic.log) by the coronary outlet's monitor"
 else
   fail "the run until periodic did not watch the coronary"; tail -20 periodic.log
+fi
+# The coronary as an svZeroDSolver network at the cap.
+awk 'BEGIN { printf "{\"simulation_parameters\": {\"number_of_cardiac_cycles\": 1, \"number_of_time_pts_per_cardiac_cycle\": 101},\n" }
+  { t = t (NR > 1 ? ", " : "") $1; p = p (NR > 1 ? ", " : "") $2 }
+  END { printf "\"boundary_conditions\": [{\"bc_name\": \"CAP\", \"bc_type\": \"FLOW\", \"bc_values\": {\"Q\": [0.0, 0.0], \"t\": [0.0, 1.0]}},\n"
+        printf "{\"bc_name\": \"COR\", \"bc_type\": \"CORONARY\", \"bc_values\": {\"Ra1\": 121.0, \"Ra2\": 400.0, \"Rv1\": 800.0, \"Ca\": 5e-5, \"Cc\": 2e-4, \"P_v\": 1000.0, \"t\": [%s], \"Pim\": [%s]}}],\n", t, p
+        printf "\"vessels\": [{\"vessel_id\": 0, \"vessel_name\": \"v\", \"zero_d_element_type\": \"BloodVessel\", \"zero_d_element_values\": {\"R_poiseuille\": 0.0}, \"boundary_conditions\": {\"inlet\": \"CAP\", \"outlet\": \"COR\"}}]}\n" }' \
+  pim.dat > coronary.json
+sed -e 's|set Outlet conditions = outlet: CORONARY .*|set Outlet conditions = outlet: LPN coronary.json CAP|' coronary.prm > lpn.prm
+grep -q "LPN coronary.json" lpn.prm || { echo "could not edit the prm"; exit 1; }
+"$kessel" run lpn.prm > lpn.log 2>&1 || { fail "the LPN run failed"; tail -20 lpn.log; }
+if sh "$source_dir/tests/cli/compare_csv.sh" np1.csv "$results/outlets.csv" 1e-8; then
+  echo "ok: the coronary as an LPN network: outlets.csv equals the CORONARY run's within 1e-8"
+else
+  fail "the LPN run differs from the CORONARY run"
+fi
+grep -q '"lpn"' "$results/outlet_bcs.json" || fail "outlet_bcs.json has no lpn block"
+"$kessel" periodicity "$results/outlets.csv" "$results/outlet_bcs.json" --output lpn_check > lpn_periodicity.log 2>&1 ||
+  { fail "kessel periodicity of the LPN run failed"; tail lpn_periodicity.log; }
+tau1=$(awk -F, 'NR == 1 { for (j = 1; j <= NF; ++j) col[$j] = j; next } { print $col["tau_over_T"] }' check/periodicity.csv | tail -1)
+tau2=$(awk -F, 'NR == 1 { for (j = 1; j <= NF; ++j) col[$j] = j; next } { print $col["tau_over_T"] }' lpn_check/periodicity.csv | tail -1)
+if [ -n "$tau1" ] && [ "$tau1" = "$tau2" ]; then
+  echo "ok: kessel periodicity of the LPN outlet: tau/T $tau2, the coronary's"
+else
+  fail "LPN tau/T '$tau2', coronary '$tau1'"
 fi
 exit $failures

@@ -4,6 +4,8 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <kessel/base/time_series.h>
+
 #include <string>
 #include <vector>
 
@@ -128,6 +130,12 @@ namespace kessel::lumped
     /// Names of the internal variables (for output and checkpoints).
     virtual std::vector<std::string>
     internal_variable_names() const;
+
+    /// The time tables of the block's equations (none by default): their
+    /// samples are where a linear network's forcing has kinks, at which
+    /// its exact steps are split (lumped::linear_outlet_of_network()).
+    virtual std::vector<const base::TimeSeries *>
+    time_tables() const;
 
     /**
      * Adds the residual at time @p time and its derivatives. In steady mode

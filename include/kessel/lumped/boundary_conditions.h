@@ -37,6 +37,9 @@ namespace kessel::lumped
     void
     assemble(const double time, LocalAssembler &a) const override;
 
+    std::vector<const base::TimeSeries *>
+    time_tables() const override;
+
     const base::TimeSeries flow;
   };
 
@@ -50,6 +53,9 @@ namespace kessel::lumped
 
     void
     assemble(const double time, LocalAssembler &a) const override;
+
+    std::vector<const base::TimeSeries *>
+    time_tables() const override;
 
     const base::TimeSeries pressure;
   };
@@ -66,6 +72,9 @@ namespace kessel::lumped
 
     void
     assemble(const double time, LocalAssembler &a) const override;
+
+    std::vector<const base::TimeSeries *>
+    time_tables() const override;
 
     const base::TimeSeries resistance, distal_pressure;
   };

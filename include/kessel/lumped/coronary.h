@@ -40,6 +40,9 @@ namespace kessel::lumped
     void
     assemble(const double time, LocalAssembler &a) const override;
 
+    std::vector<const base::TimeSeries *>
+    time_tables() const override;
+
     const Parameters parameters;
 
   private:

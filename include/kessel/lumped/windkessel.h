@@ -111,6 +111,9 @@ namespace kessel::lumped
     void
     assemble(const double time, LocalAssembler &a) const override;
 
+    std::vector<const base::TimeSeries *>
+    time_tables() const override;
+
     const RCRParameters parameters;
   };
 } // namespace kessel::lumped

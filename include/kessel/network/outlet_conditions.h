@@ -5,6 +5,7 @@
 
 #include <kessel/base/time_series.h>
 #include <kessel/lumped/coronary.h>
+#include <kessel/lumped/linear_outlet.h>
 #include <kessel/lumped/windkessel.h>
 
 #include <nlohmann/json.hpp>
@@ -23,8 +24,9 @@ namespace kessel::network
    */
   struct OutletCondition
   {
-    /// RCR (values Rp, C, Rd, Pd), RESISTANCE (R, Pd), PRESSURE (P) or
-    /// CORONARY (Ra1, Ra2, Rv1, Ca, Cc, P_v: svZeroDSolver's names).
+    /// RCR (values Rp, C, Rd, Pd), RESISTANCE (R, Pd), PRESSURE (P),
+    /// CORONARY (Ra1, Ra2, Rv1, Ca, Cc, P_v: svZeroDSolver's names) or LPN
+    /// (no values: lpn_file and lpn_inlet).
     std::string         type;
     std::vector<double> values;
     /// CORONARY: the intramyocardial pressure Pim(t) (s, dyn/cm^2),
@@ -34,6 +36,9 @@ namespace kessel::network
     /// Pd in dyn/cm^2, periodic over the table's span; empty when Pd is
     /// the constant in values.
     std::vector<double> pd_times, pd_values;
+    /// LPN: an svZeroDSolver JSON network and its FLOW boundary condition
+    /// that takes the outlet flow (empty: its only one).
+    std::string lpn_file, lpn_inlet;
     /// Where it was read, for errors: the file (or `Outlet conditions`)
     /// and the item in it (`FILE:LINE`, `FILE, rcr outlet 'cap'`).
     std::string source, origin;
@@ -46,6 +51,11 @@ namespace kessel::network
     lumped::CoronaryBC::Parameters
     coronary() const;
 
+    /// The LPN's network as a linear outlet (lumped::
+    /// read_linear_outlet_network(); its tables periodic with @p period, s).
+    lumped::LinearOutlet
+    network(const double period) const;
+
     /// The distal pressure (RCR, RESISTANCE) as a constant or a table.
     base::TimeSeries
     distal_pressure() const;
@@ -56,9 +66,11 @@ namespace kessel::network
 
   /**
    * Parses `cap: RCR Rp C Rd Pd; cap: RESISTANCE R Pd; cap: PRESSURE P;
-   * cap: CORONARY Ra1 Ra2 Rv1 Ca Cc PIM_FILE [P_v]` (dyn s/cm^5, cm^5/dyn,
-   * dyn/cm^2; a missing Pd or P_v is 0; PIM_FILE a two-column `t Pim`
-   * table relative to @p directory).
+   * cap: CORONARY Ra1 Ra2 Rv1 Ca Cc PIM_FILE [P_v]; cap: LPN FILE.json
+   * [INLET]` (dyn s/cm^5, cm^5/dyn, dyn/cm^2; a missing Pd or P_v is 0;
+   * PIM_FILE a two-column `t Pim` table, FILE.json an svZeroDSolver
+   * network whose FLOW condition INLET takes the outlet flow, both
+   * relative to @p directory).
    */
   OutletConditions
   parse_outlet_conditions(const std::string &text,
@@ -100,9 +112,10 @@ namespace kessel::network
    * `{"period_s": T, "rcr": {cap: {"Rp", "C", "Rd", "Po"}}, "resistance":
    * {cap: {"R", "Po"}}, "pressure": {cap: {"P"}}, "coronary": {cap: {"Ra1",
    * "Ra2", "Rv1", "Ca", "Cc", "P_v", "t": [...], "Pim": [...]}}}` (the
-   * coronary as svZeroDSolver's CORONARY bc_values); a time-dependent distal
-   * pressure is `"Pd": {"t": [...], "values": [...]}`, and a number under
-   * "Pd" is read like "Po". Other keys (Pc0, cap_area_cm2, units, ...)
+   * coronary as svZeroDSolver's CORONARY bc_values), "lpn": {cap: {"file",
+   * "inlet"}} (the file relative to the JSON's directory); a time-dependent
+   * distal pressure is `"Pd": {"t": [...], "values": [...]}`, and a number
+   * under "Pd" is read like "Po". Other keys (Pc0, cap_area_cm2, units, ...)
    * are ignored.
    */
   OutletConditions

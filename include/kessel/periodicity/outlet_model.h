@@ -5,6 +5,7 @@
 #include <kessel/lumped/linear_outlet.h>
 #include <kessel/lumped/windkessel.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,9 @@ namespace kessel::periodicity
     {
       rcr,
       resistance,
-      coronary
+      coronary,
+      /// Any linear 0D network (an svZeroDSolver JSON seen from its inlet).
+      network
     };
 
     Type                  type = Type::rcr;
@@ -39,6 +42,10 @@ namespace kessel::periodicity
     /// Resistance outlet: R in dyn s/cm^5 and Po in dyn/cm^2.
     double                         resistance = 0., pressure = 0.;
     lumped::CoronaryBC::Parameters coronary;
+    /// Type network: the network as a linear outlet, and its periodic
+    /// sources' mean steady state (P = distal + R Q for a constant Q).
+    std::shared_ptr<const lumped::LinearOutlet> network;
+    double network_distal_pressure = 0., network_resistance = 0.;
 
     OutletModel() = default;
 
@@ -51,8 +58,12 @@ namespace kessel::periodicity
 
     static OutletModel
     make_coronary(const lumped::CoronaryBC::Parameters &parameters);
+    /// A linear network outlet whose sources are periodic with @p period
+    /// (s).
+    static OutletModel
+    make_network(const lumped::LinearOutlet &system, const double period);
 
-    /// "RCR", "resistance" or "coronary".
+    /// "RCR", "resistance", "coronary" or "LPN".
     std::string
     type_name() const;
 
