@@ -50,7 +50,8 @@ namespace kessel::apps
                       "none",
                       dealii::Patterns::Selection("none|surrogate-newton"),
                       "With Run until periodic: after every cycle, one Newton "
-                      "step on the RCR capacitor pressures (dyn/cm^2) with "
+                      "step on every watched outlet's states (RCR capacitor "
+                      "pressures, coronary and LPN states; dyn/cm^2) with "
                       "the cycle map of the outlets' star network as the "
                       "Jacobian (doc/initial.md), or none.");
     prm.enter_subsection("Inflow");

@@ -54,6 +54,49 @@ namespace kessel::apps
                                                    rcr.distal_pressure_at(0.));
     }
 
+    /// The states of @p outlets (an RCR's capacitor pressure, every state
+    /// of a linear network), stacked: what the surrogate-Newton step acts
+    /// on.
+    std::vector<double>
+    outlet_state_vector(const std::vector<coupling::OutletModel *> &outlets)
+    {
+      std::vector<double> x;
+      for (const auto *o : outlets)
+        if (const auto *rcr = dynamic_cast<const coupling::RCROutlet *>(o))
+          x.push_back(rcr->capacitor_pressure());
+        else if (const auto *network =
+                   dynamic_cast<const coupling::LinearNetworkOutlet *>(o))
+          x.insert(x.end(), network->state().begin(), network->state().end());
+      return x;
+    }
+
+    /// Sets @p outlet's states from @p x, from index @p i on (advanced past
+    /// them); returns that first index and the change of the outlet
+    /// pressure at a fixed flow (c.dx).
+    std::pair<std::size_t, double>
+    set_outlet_state(coupling::OutletModel     &outlet,
+                     const std::vector<double> &x,
+                     std::size_t               &i)
+    {
+      const std::size_t first = i;
+      if (auto *rcr = dynamic_cast<coupling::RCROutlet *>(&outlet))
+        {
+          const double jump = x[i] - rcr->capacitor_pressure();
+          rcr->set_capacitor_pressure(x[i++]);
+          return {first, jump};
+        }
+      auto &network = dynamic_cast<coupling::LinearNetworkOutlet &>(outlet);
+      dealii::Vector<double> state(network.state().size());
+      double                 jump = 0.;
+      for (unsigned int j = 0; j < state.size(); ++j)
+        {
+          state[j] = x[i++];
+          jump += network.system.c[j] * (state[j] - network.state()[j]);
+        }
+      network.set_state(state);
+      return {first, jump};
+    }
+
     /// Entries [first, last) of a history row, after its time if first > 0
     /// (outlets.csv: time, then Q and p per cap; outlet_states.csv: time,
     /// then the outlet models' states).
@@ -196,8 +239,9 @@ namespace kessel::apps
     // checked before anything is written.
     std::optional<periodicity::Monitor>    monitor;
     std::optional<initial::OutletShooting> shooting;
-    std::vector<coupling::RCROutlet *>     shot;
-    std::vector<unsigned int>              monitored;
+    // The outlets the surrogate-Newton step acts on, and their states.
+    std::vector<coupling::OutletModel *> shot;
+    std::vector<unsigned int>            monitored;
     unsigned int steps_per_cycle = 0, total_steps = n_steps;
     if (until_periodic)
       {
@@ -241,27 +285,26 @@ namespace kessel::apps
           }
         monitor.emplace(outlets, period, periodicity_tolerance);
         total_steps = maximum_cycles * steps_per_cycle;
-        const bool only_rcrs =
-          std::all_of(outlets.begin(), outlets.end(), [](const auto &o) {
-            return o.model.type == periodicity::OutletModel::Type::rcr;
-          });
-        if (outlet_acceleration == "surrogate-newton" && !only_rcrs)
-          print << "Warning: the surrogate-Newton outlet step acts on RCR "
-                   "outlets only; it is not applied to this model with "
-                   "coronary or LPN outlets\n";
-        if (outlet_acceleration == "surrogate-newton" && !outlets.empty() &&
-            only_rcrs)
+        if (outlet_acceleration == "surrogate-newton" && !outlets.empty())
           {
-            std::vector<lumped::RCRParameters> rcr;
+            std::vector<lumped::LinearOutlet> networks;
             for (const auto &o : outlets)
-              rcr.push_back(o.model.rcr);
-            shooting.emplace(rcr, period);
-            for (const unsigned int k : monitored)
-              for (const auto &[id, model] : simulation->outlets)
-                if (simulation->mesh.serial.faces.at(id).name ==
-                    solver.cap_names()[k])
-                  shot.push_back(
-                    dynamic_cast<coupling::RCROutlet *>(model.get()));
+              networks.push_back(o.model.linear_system());
+            if (std::all_of(networks.begin(),
+                            networks.end(),
+                            [](const auto &l) { return l.d > 0.; }))
+              {
+                shooting.emplace(networks, period);
+                for (const unsigned int k : monitored)
+                  for (const auto &[id, model] : simulation->outlets)
+                    if (simulation->mesh.serial.faces.at(id).name ==
+                        solver.cap_names()[k])
+                      shot.push_back(model.get());
+              }
+            else
+              print << "Warning: the surrogate-Newton outlet step needs a "
+                       "series resistance (Rp, Ra1) > 0 at every watched "
+                       "outlet; it is not applied\n";
           }
       }
 
@@ -273,9 +316,7 @@ namespace kessel::apps
       resumed = load_checkpoint(*simulation, print);
     const auto          pc0 = resumed ? std::map<std::string, double>() :
                                         apply_initial_condition(*simulation, print);
-    std::vector<double> cycle_start;
-    for (const auto *rcr : shot)
-      cycle_start.push_back(rcr->capacitor_pressure());
+    std::vector<double> cycle_start = outlet_state_vector(shot);
     if (resumed && resumed->cycle_start.size() == cycle_start.size())
       cycle_start = resumed->cycle_start;
     const double initial_seconds = stage.wall_time();
@@ -515,19 +556,21 @@ namespace kessel::apps
             periodicity::print_periodicity_report(a, print);
             if (shooting && !periodic && n + 1 < total_steps)
               {
-                // One surrogate-Newton step on the capacitor pressures.
-                std::vector<double> end;
-                for (const auto *rcr : shot)
-                  end.push_back(rcr->capacitor_pressure());
+                // One surrogate-Newton step on the outlet states.
+                const std::vector<double> end = outlet_state_vector(shot);
                 cycle_start = shooting->step(cycle_start, end);
-                print << "Outlet state acceleration: capacitor pressures";
+                print << "Outlet state acceleration: outlet states";
                 std::vector<double> jump(solver.cap_names().size(), 0.);
+                std::size_t         i = 0;
                 for (unsigned int k = 0; k < shot.size(); ++k)
                   {
-                    shot[k]->set_capacitor_pressure(cycle_start[k]);
-                    jump[monitored[k]] = cycle_start[k] - end[k];
-                    print << ' ' << std::setprecision(6) << end[k] << " -> "
-                          << cycle_start[k];
+                    // The cap pressure moves with the output's states.
+                    const auto state =
+                      set_outlet_state(*shot[k], cycle_start, i);
+                    jump[monitored[k]] = state.second;
+                    for (std::size_t j = state.first; j < i; ++j)
+                      print << ' ' << std::setprecision(6) << end[j] << " -> "
+                            << cycle_start[j];
                   }
                 print << " dyn/cm^2\n" << std::defaultfloat;
                 // The next cycle starts from the state after the jump; its

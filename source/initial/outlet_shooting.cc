@@ -8,28 +8,76 @@
 
 namespace kessel::initial
 {
+  namespace
+  {
+    /// An RCR as a linear outlet: C dPc/dt = Q - Pc/Rd, P = Pc + Rp Q (its
+    /// distal pressure, a source, does not enter the cycle map's matrix).
+    std::vector<lumped::LinearOutlet>
+    linear_outlets(const std::vector<lumped::RCRParameters> &outlets)
+    {
+      std::vector<lumped::LinearOutlet> linear;
+      for (const auto &o : outlets)
+        {
+          lumped::LinearOutlet l;
+          l.M.reinit(1, 1);
+          l.M(0, 0) = -1. / (o.distal_resistance * o.capacitance);
+          l.b.reinit(1);
+          l.b[0] = 1. / o.capacitance;
+          l.c.reinit(1);
+          l.c[0] = 1.;
+          l.d    = o.proximal_resistance;
+          linear.push_back(l);
+        }
+      return linear;
+    }
+  } // namespace
+
+
+
   OutletShooting::OutletShooting(
     const std::vector<lumped::RCRParameters> &outlets,
     const double                              period)
+    : OutletShooting(linear_outlets(outlets), period)
+  {}
+
+
+
+  OutletShooting::OutletShooting(
+    const std::vector<lumped::LinearOutlet> &outlets,
+    const double                             period)
   {
-    const unsigned int m = outlets.size();
-    AssertThrow(m > 0 && period > 0.,
-                dealii::ExcMessage("Outlet shooting needs RCR outlets and a "
+    AssertThrow(!outlets.empty() && period > 0.,
+                dealii::ExcMessage("Outlet shooting needs outlets and a "
                                    "cardiac period."));
-    // dP/dt = M P of the star network without inflow and distal pressure.
-    double conductance = 0.;
+    // dx/dt = M x of the star network without inflow and sources:
+    // P_0 = sum_j (c_j.x_j / d_j) / sum_j (1 / d_j).
+    std::vector<unsigned int> first;
+    unsigned int              m           = 0;
+    double                    conductance = 0.;
     for (const auto &o : outlets)
-      conductance += 1. / o.proximal_resistance;
+      {
+        AssertThrow(o.d > 0.,
+                    dealii::ExcMessage(
+                      "Outlet shooting needs a series resistance (Rp, Ra1) "
+                      "> 0 at every outlet."));
+        first.push_back(m);
+        m += o.n_states();
+        conductance += 1. / o.d;
+      }
     dealii::FullMatrix<double> M(m, m);
-    for (unsigned int k = 0; k < m; ++k)
+    for (unsigned int k = 0; k < outlets.size(); ++k)
       {
         const auto &o = outlets[k];
-        // P_0 = sum_j (P_j / Rp_j) / sum_j (1 / Rp_j).
-        for (unsigned int j = 0; j < m; ++j)
-          M(k, j) += 1. / (o.proximal_resistance * conductance *
-                           outlets[j].proximal_resistance * o.capacitance);
-        M(k, k) -= (1. / o.proximal_resistance + 1. / o.distal_resistance) /
-                   o.capacitance;
+        for (unsigned int r = 0; r < o.n_states(); ++r)
+          {
+            for (unsigned int c = 0; c < o.n_states(); ++c)
+              M(first[k] + r, first[k] + c) +=
+                o.M(r, c) - o.b[r] * o.c[c] / o.d;
+            for (unsigned int j = 0; j < outlets.size(); ++j)
+              for (unsigned int c = 0; c < outlets[j].n_states(); ++c)
+                M(first[k] + r, first[j] + c) +=
+                  o.b[r] * outlets[j].c[c] / (o.d * conductance * outlets[j].d);
+          }
       }
     // RK4 with a step well below the fastest time constant.
     double fastest = 1e300;
@@ -78,7 +126,8 @@ namespace kessel::initial
   {
     const unsigned int m = start.size();
     AssertThrow(m == map.m() && end.size() == m,
-                dealii::ExcMessage("Outlet shooting: one pressure per RCR."));
+                dealii::ExcMessage("Outlet shooting: one value per outlet "
+                                   "state."));
     dealii::Vector<double> residual(m), correction(m);
     for (unsigned int k = 0; k < m; ++k)
       residual[k] = end[k] - start[k];

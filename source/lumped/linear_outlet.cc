@@ -254,12 +254,23 @@ namespace kessel::lumped
       Phi(i, i) = 1.;
     for (unsigned int k = 0; k + 1 < N; ++k)
       {
-        AssertThrow(times[k + 1] > times[k],
-                    dealii::ExcMessage("The sample times must increase."));
-        const Interval in =
-          interval(times[k], times[k + 1], flow[k], flow[k + 1]);
-        E[k] = in.E;
-        f[k] = in.f;
+        AssertThrow(times[k + 1] >= times[k],
+                    dealii::ExcMessage("The sample times must not decrease."));
+        if (times[k + 1] == times[k])
+          {
+            // A second sample at one time (the flow after a jump of the
+            // outlet states): the states do not move.
+            E[k].reinit(n, n);
+            for (unsigned int i = 0; i < n; ++i)
+              E[k](i, i) = 1.;
+          }
+        else
+          {
+            const Interval in =
+              interval(times[k], times[k + 1], flow[k], flow[k + 1]);
+            E[k] = in.E;
+            f[k] = in.f;
+          }
         E[k].mmult(next, Phi);
         Phi = next;
         E[k].vmult(tmp, g);

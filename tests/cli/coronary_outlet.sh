@@ -19,7 +19,10 @@
 #   svZeroDSolver network FLOW -> vessel (R = 0) -> CORONARY, reduced by
 #   lumped::linear_outlet_of_network to other states): outlets.csv equal to
 #   the CORONARY run's within 1e-8, and `kessel periodicity` of its
-#   outlet_bcs.json gives the same tau/T.
+#   outlet_bcs.json gives the same tau/T;
+# - a slow coronary (tau/T 3.4) with the surrogate-Newton step on its
+#   states: periodic in at most 2 cycles where the zero start's first cycle
+#   predicts more than 10.
 # usage: coronary_outlet.sh KESSEL
 set -u
 kessel=$1
@@ -126,6 +129,23 @@ if grep -q "Periodic after [0-9]* cardiac cycles" periodic.log &&
 else
   fail "the run until periodic did not watch the coronary"; tail -20 periodic.log
 fi
+# A slow coronary (tau/T 3.4) until periodic with the surrogate-Newton step
+# on both of its states: the first cycle (the zero start's) predicts more
+# than 10 cycles, the step makes it periodic in at most 2.
+sed -e 's/outlet: CORONARY 121 400 800 5e-5 2e-4 pim.dat 1000/outlet: CORONARY 121 200 2000 2e-4 1.5e-3 pim.dat 1000/' \
+    -e 's/set Maximum number of cardiac cycles = 4/set Maximum number of cardiac cycles = 4\n  set Outlet state acceleration = surrogate-newton/' \
+    periodic.prm > slow.prm
+grep -q "surrogate-newton" slow.prm || { echo "could not edit the prm"; exit 1; }
+"$kessel" run slow.prm > slow.log 2>&1 || { fail "the slow coronary run failed"; tail -20 slow.log; }
+more=$(grep -o "about [0-9]* more cycles needed" slow.log | head -1 | awk '{ print $2 }')
+cycles=$(grep -o "Periodic after [0-9]* cardiac cycles" slow.log | awk '{ print $3 }')
+if [ -n "$more" ] && [ "$more" -gt 10 ] && [ -n "$cycles" ] && [ "$cycles" -le 2 ] &&
+   grep -q "Outlet state acceleration: outlet states" slow.log; then
+  echo "ok: slow coronary: the zero start predicts $more more cycles, the surrogate-Newton step on its states makes it periodic after $cycles"
+else
+  fail "slow coronary: predicted '$more' more cycles, periodic after '$cycles'"; tail -20 slow.log
+fi
+
 # The coronary as an svZeroDSolver network at the cap.
 awk 'BEGIN { printf "{\"simulation_parameters\": {\"number_of_cardiac_cycles\": 1, \"number_of_time_pts_per_cardiac_cycle\": 101},\n" }
   { t = t (NR > 1 ? ", " : "") $1; p = p (NR > 1 ? ", " : "") $2 }

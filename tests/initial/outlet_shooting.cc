@@ -9,10 +9,16 @@
 // exact surrogate (one step lands on P*), and with the step when the
 // "truth" has its proximal resistances 1.5 and 3 times the surrogate's
 // (the 3D model's unknown vessel resistance).
+// The same for the star of one RCR and two coronary outlets (Kim et al.,
+// svZeroDSolver's CORONARY, with an intramyocardial pressure Pim(t); slowest
+// tau/T about 3.4) on all five outlet states (the general constructor from
+// the outlets' linear systems): the truth integrated here from the circuit
+// equations, the truth's Ra1 and Rp 1.5 times the surrogate's.
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/vector.h>
 
 #include <kessel/initial/outlet_shooting.h>
+#include <kessel/periodicity/outlet_model.h>
 
 #include <cmath>
 #include <iomanip>
@@ -113,6 +119,129 @@ namespace
       }
     return std::sqrt(d / n);
   }
+
+  /// The star of an RCR and two coronaries; @p scale multiplies the
+  /// series resistances (Rp, Ra1). States Pc, then Pa and z = Pb - Pim of
+  /// each coronary.
+  struct CoronaryStar
+  {
+    double                                 scale = 1.;
+    RCRParameters                          rcr;
+    kessel::lumped::CoronaryBC::Parameters cor[2];
+
+    explicit CoronaryStar(const double scale)
+      : scale(scale)
+    {
+      rcr.proximal_resistance = 150.;
+      rcr.distal_resistance   = 1500.;
+      rcr.capacitance         = 4.e-4;
+      rcr.distal_pressure     = 5000.;
+      const double ra1[] = {100., 80.}, rv[] = {2000., 2500.},
+                   cc[] = {1.5e-3, 1.0e-3};
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          cor[k].Ra  = ra1[k];
+          cor[k].Ram = 200.;
+          cor[k].Rv  = rv[k];
+          cor[k].Ca  = 2.e-4;
+          cor[k].Cim = cc[k];
+          cor[k].Pv  = 1000.;
+          std::vector<double> t, v;
+          for (unsigned int i = 0; i <= 20; ++i)
+            {
+              t.push_back(i / 20.);
+              v.push_back(i < 8 ? 4.e4 * std::sin(M_PI * i / 8.) : 0.);
+            }
+          cor[k].Pim = kessel::base::TimeSeries(t, v, "Pim");
+        }
+    }
+
+    std::vector<double>
+    rhs(const double t, const std::vector<double> &x) const
+    {
+      const double q_in = 60. * (1. - std::cos(2. * M_PI * t));
+      const double rp   = scale * rcr.proximal_resistance;
+      double       g = 1. / rp, s = q_in + x[0] / rp;
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          g += 1. / (scale * cor[k].Ra);
+          s += x[1 + 2 * k] / (scale * cor[k].Ra);
+        }
+      const double        p0 = s / g;
+      std::vector<double> d(5);
+      d[0] = ((p0 - x[0]) / rp -
+              (x[0] - rcr.distal_pressure) / rcr.distal_resistance) /
+             rcr.capacitance;
+      for (unsigned int k = 0; k < 2; ++k)
+        {
+          const auto  &c  = cor[k];
+          const double pa = x[1 + 2 * k], pb = x[2 + 2 * k] + c.Pim.value(t);
+          const double q = (p0 - pa) / (scale * c.Ra);
+          d[1 + 2 * k]   = (q - (pa - pb) / c.Ram) / c.Ca;
+          d[2 + 2 * k]   = ((pa - pb) / c.Ram - (pb - c.Pv) / c.Rv) / c.Cim;
+        }
+      return d;
+    }
+
+    /// One cycle (T = 1 s) from @p x, RK4 with 4,000 steps.
+    std::vector<double>
+    cycle(std::vector<double> x) const
+    {
+      const unsigned int n    = 4000;
+      const double       h    = 1. / n;
+      const auto         axpy = [](std::vector<double>        y,
+                           const double               a,
+                           const std::vector<double> &z) {
+        for (unsigned int k = 0; k < y.size(); ++k)
+          y[k] += a * z[k];
+        return y;
+      };
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const double t  = i * h;
+          const auto   k1 = rhs(t, x);
+          const auto   k2 = rhs(t + h / 2., axpy(x, h / 2., k1));
+          const auto   k3 = rhs(t + h / 2., axpy(x, h / 2., k2));
+          const auto   k4 = rhs(t + h, axpy(x, h, k3));
+          for (unsigned int k = 0; k < x.size(); ++k)
+            x[k] += h / 6. * (k1[k] + 2. * k2[k] + 2. * k3[k] + k4[k]);
+        }
+      return x;
+    }
+
+    /// The fixed point of the cycle map, by probing it.
+    std::vector<double>
+    periodic_state() const
+    {
+      const unsigned int         m = 5;
+      const auto                 b = cycle(std::vector<double>(m, 0.));
+      dealii::FullMatrix<double> I_A(m, m);
+      for (unsigned int c = 0; c < m; ++c)
+        {
+          std::vector<double> e(m, 0.);
+          e[c]         = 1e4;
+          const auto a = cycle(e);
+          for (unsigned int r = 0; r < m; ++r)
+            I_A(r, c) = (r == c ? 1. : 0.) - (a[r] - b[r]) / 1e4;
+        }
+      I_A.gauss_jordan();
+      dealii::Vector<double> rhs(b.begin(), b.end()), x(m);
+      I_A.vmult(x, rhs);
+      return std::vector<double>(x.begin(), x.end());
+    }
+  };
+
+  double
+  distance_n(const std::vector<double> &p, const std::vector<double> &q)
+  {
+    double d = 0., n = 0.;
+    for (unsigned int k = 0; k < p.size(); ++k)
+      {
+        d += (p[k] - q[k]) * (p[k] - q[k]);
+        n += q[k] * q[k];
+      }
+    return std::sqrt(d / n);
+  }
 } // namespace
 
 int
@@ -137,6 +266,40 @@ main()
           std::cout << "  " << (d < 1e-7 ? 0. : d);
           const auto end = cycle(truth, p);
           p              = step ? shooting.step(p, end) : end;
+        }
+      std::cout << '\n';
+    }
+
+  // The coronary star, on all outlet states.
+  const CoronaryStar                        surrogate(1.);
+  std::vector<kessel::lumped::LinearOutlet> linear = {
+    kessel::periodicity::OutletModel(surrogate.rcr).linear_system()};
+  for (const auto &c : surrogate.cor)
+    linear.push_back(
+      kessel::periodicity::OutletModel::make_coronary(c).linear_system());
+  const kessel::initial::OutletShooting general(linear, 1.);
+  const auto                            tau =
+    kessel::periodicity::OutletModel::make_coronary(surrogate.cor[0])
+      .time_constant();
+  std::cout << "RCR and two coronaries (slowest coronary tau/T " << std::fixed
+            << std::setprecision(2) << tau << "):\n"
+            << std::scientific;
+  for (const auto &[label, scale, step] :
+       std::vector<std::tuple<std::string, double, bool>>{
+         {"no step", 1., false},
+         {"step, exact surrogate", 1., true},
+         {"step, truth Rp and Ra1 x1.5", 1.5, true}})
+    {
+      const CoronaryStar  truth(scale);
+      const auto          x_inf = truth.periodic_state();
+      std::vector<double> x(5, 0.);
+      std::cout << label << ':';
+      for (unsigned int n = 0; n < 5; ++n)
+        {
+          const double d = distance_n(x, x_inf);
+          std::cout << "  " << (d < 1e-7 ? 0. : d);
+          const auto end = truth.cycle(x);
+          x              = step ? general.step(x, end) : end;
         }
       std::cout << '\n';
     }

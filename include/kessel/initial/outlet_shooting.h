@@ -3,6 +3,7 @@
 
 #include <deal.II/lac/full_matrix.h>
 
+#include <kessel/lumped/linear_outlet.h>
 #include <kessel/lumped/windkessel.h>
 
 #include <vector>
@@ -24,15 +25,27 @@ namespace kessel::initial
    * by RK4 over one period for each unit vector. The naive jump of every
    * P_k to its own limit cycle is unstable for tau/T > 1.44 (outlets trade
    * flow); this step is not.
+   *
+   * The same for any linear outlet networks (coronaries, LPNs; the
+   * whole state vector of each): outlet k is dx_k/dt = M_k x_k + b_k Q_k,
+   * P_k = c_k.x_k + d_k Q_k (lumped::LinearOutlet without its sources),
+   * its flow Q_k = (P_0 - c_k.x_k)/d_k from the common node P_0 with
+   * sum_k Q_k = 0; for RCRs this is the star above. Each outlet needs a
+   * series resistance d_k > 0 (Rp, Ra1).
    */
   class OutletShooting
   {
   public:
     OutletShooting(const std::vector<lumped::RCRParameters> &outlets,
                    double                                    period);
+    /// The star of linear outlet networks; the states of all outlets
+    /// stacked in their order.
+    OutletShooting(const std::vector<lumped::LinearOutlet> &outlets,
+                   double                                   period);
 
-    /// The capacitor pressures (dyn/cm^2) for the next cycle from those at
-    /// the start and the end of the last one.
+    /// The capacitor pressures (dyn/cm^2; every network state, stacked)
+    /// for the next cycle from those at the start and the end of the last
+    /// one.
     std::vector<double>
     step(const std::vector<double> &start,
          const std::vector<double> &end) const;
