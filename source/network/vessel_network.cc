@@ -139,12 +139,6 @@ namespace kessel::network
       AssertThrow(c != p.outlets.end(),
                   dealii::ExcMessage("Outlet conditions: the outlet cap '" +
                                      cap + "' has no condition."));
-      AssertThrow(c->second.type != "LPN",
-                  dealii::ExcMessage(
-                    "Outlet conditions: the outlet cap '" + cap +
-                    "' is an LPN network, which the reduced (1D and 0D) "
-                    "models cannot hold yet: start its 3D run from zero or "
-                    "steady."));
       return c->second;
     }
   } // namespace
@@ -363,8 +357,16 @@ namespace kessel::network
           {
             const OutletCondition &c = outlet_condition(p, v.outlet);
             seg.outlet_condition     = c.type;
-            seg.outlet_table         = "BC_" + v.outlet;
-            auto &rows               = m.tables[seg.outlet_table];
+            if (c.type == "LPN")
+              {
+                // Kessel's own: the network file, no table.
+                seg.outlet_network       = c.lpn_file;
+                seg.outlet_network_inlet = c.lpn_inlet;
+                m.segments.push_back(seg);
+                continue;
+              }
+            seg.outlet_table = "BC_" + v.outlet;
+            auto &rows       = m.tables[seg.outlet_table];
             if (c.type == "CORONARY")
               {
                 // svOneDSolver's order: Ra1, Ra2, Ca, Cc, Rv1, P_v, then
@@ -438,6 +440,11 @@ namespace kessel::network
           {
             vessel["boundary_conditions"]["outlet"] = v.outlet;
             const OutletCondition &c = outlet_condition(p, v.outlet);
+            AssertThrow(c.type != "LPN",
+                        dealii::ExcMessage(
+                          "The 0D model: the outlet cap '" + v.outlet +
+                          "' is an LPN network, which Kessel does not merge "
+                          "into the 0D model's JSON yet."));
             const auto            &x = c.values;
             nlohmann::ordered_json values;
             if (c.type == "RCR")

@@ -31,6 +31,12 @@ namespace kessel::oned
           << "JOINTOUTLET OUT_" << j.name << ' ' << ids(j.outlet_segments)
           << "\n\n";
     for (const auto &s : model.segments)
+      AssertThrow(s.outlet_condition != "LPN",
+                  dealii::ExcMessage(
+                    "svOneDSolver's input cannot hold the LPN outlet of "
+                    "segment '" +
+                    s.name + "' (" + s.outlet_network + ")."));
+    for (const auto &s : model.segments)
       out << "SEGMENT " << s.name << ' ' << s.id << ' ' << s.length << ' '
           << s.n_elements << ' ' << s.inlet_node << ' ' << s.outlet_node << ' '
           << s.area_in << ' ' << s.area_out << ' ' << s.initial_flow << ' '

@@ -4,6 +4,7 @@
 
 #include <kessel/coupling/linear_outlet.h>
 #include <kessel/lumped/coronary.h>
+#include <kessel/lumped/linear_network.h>
 #include <kessel/oned/system.h>
 
 #include <Sacado.hpp>
@@ -137,8 +138,24 @@ namespace kessel::oned
                 const Model                             &model,
                 std::optional<periodicity::OutletModel> &periodic)
     {
-      const std::string &type  = segment.outlet_condition;
-      const std::string  where = "segment '" + segment.name + "' (" + type +
+      const std::string &type = segment.outlet_condition;
+      if (type == "LPN")
+        {
+          // A linear network, stepped exactly; its tables periodic with the
+          // inlet table; at rest at the start.
+          const auto  &inlet = model.tables.at(model.options.inlet_table);
+          const double period =
+            inlet.size() > 1 ? inlet.back().first - inlet.front().first : 0.;
+          const auto system =
+            lumped::read_linear_outlet_network(segment.outlet_network,
+                                               segment.outlet_network_inlet,
+                                               period);
+          if (period > 0.)
+            periodic = periodicity::OutletModel::make_network(system, period);
+          return std::make_unique<coupling::LinearNetworkOutlet>(
+            system, system.steady_state(0., system.sources_at(0.)));
+        }
+      const std::string where = "segment '" + segment.name + "' (" + type +
                                 "; table '" + segment.outlet_table + "')";
       const auto it = model.tables.find(segment.outlet_table);
       AssertThrow(it != model.tables.end(),
@@ -232,7 +249,7 @@ namespace kessel::oned
                   dealii::ExcMessage(where + ": the outlet condition '" + type +
                                      "' is not supported (Kessel's 1D solver "
                                      "knows RESISTANCE, RCR, PRESSURE, "
-                                     "CORONARY)."));
+                                     "CORONARY, LPN)."));
       return nullptr;
     }
   } // namespace

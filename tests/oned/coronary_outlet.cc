@@ -7,7 +7,10 @@
 //   integrated here, independently (RK4, 200 substeps per 1D step, driven
 //   by the 1D outlet flow of outlets.csv linear between steps), within 1e-6
 //   of the pressure range (Kessel steps the circuit exactly for a flow
-//   linear over a step, coupling::LinearNetworkOutlet, as in 3D).
+//   linear over a step, coupling::LinearNetworkOutlet, as in 3D);
+// - the same coronary as an LPN outlet (an svZeroDSolver network FLOW ->
+//   vessel -> CORONARY): the same outlet pressures within 1e-8 of the
+//   range.
 
 #include <kessel/oned/dat_file.h>
 #include <kessel/oned/simulation.h>
@@ -121,12 +124,61 @@ namespace
         low            = std::min(low, p[n + 1]);
         high           = std::max(high, p[n + 1]);
       }
+    // The same coronary as an LPN outlet: an svZeroDSolver network FLOW ->
+    // vessel (R = 0) -> CORONARY, reduced by linear_outlet_of_network to
+    // other states; the same 1D run.
+    {
+      std::ofstream json("coronary_network.json");
+      json.precision(17);
+      json << R"({"simulation_parameters": {"number_of_cardiac_cycles": 1,
+        "number_of_time_pts_per_cardiac_cycle": 11},
+        "boundary_conditions": [
+          {"bc_name": "CAP", "bc_type": "FLOW",
+           "bc_values": {"Q": [0.0, 0.0], "t": [0.0, 1.0]}},
+          {"bc_name": "COR", "bc_type": "CORONARY", "bc_values": {"Ra1": )"
+           << Ra1 << ", \"Ra2\": " << Ra2 << ", \"Rv1\": " << Rv1
+           << ", \"Ca\": " << Ca << ", \"Cc\": " << Cc << ", \"P_v\": " << Pv
+           << ", \"t\": [";
+      for (unsigned int k = 0; k <= 100; ++k)
+        json << (k ? ", " : "") << 0.01 * k;
+      json << "], \"Pim\": [";
+      for (unsigned int k = 0; k <= 100; ++k)
+        json << (k ? ", " : "") << pim(0.01 * k);
+      json << R"(]}}],
+        "vessels": [{"vessel_id": 0, "vessel_name": "v",
+          "zero_d_element_type": "BloodVessel",
+          "zero_d_element_values": {"R_poiseuille": 0.0},
+          "boundary_conditions": {"inlet": "CAP", "outlet": "COR"}}]})";
+    }
+    model.segments[0].outlet_condition     = "LPN";
+    model.segments[0].outlet_table         = "";
+    model.segments[0].outlet_network       = "coronary_network.json";
+    model.segments[0].outlet_network_inlet = "CAP";
+    options.output_directory               = "lpn_pulsatile";
+    kessel::oned::run(model, options, log);
+    std::ifstream lpn_in("lpn_pulsatile/outlets.csv");
+    std::getline(lpn_in, line);
+    double lpn_worst = 0.;
+    for (std::size_t n = 0; std::getline(lpn_in, line); ++n)
+      {
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream row(line);
+        double             a, b, c;
+        row >> a >> b >> c;
+        lpn_worst = std::max(lpn_worst, std::abs(c - p.at(n)));
+      }
+
     std::cout << "pulsatile flow and Pim(t), " << t.size() - 1
               << " steps: the outlet pressure (range "
               << std::lround(high - low)
               << " dyn/cm^2) equals the independently integrated coronary "
                  "within 1e-6 of the range: "
               << (worst < 1e-6 * (high - low) ? "yes" : "no") << '\n';
+    std::cout << "the same coronary as an LPN network: the outlet pressure "
+                 "equals the CORONARY run's within 1e-8 of the range: "
+              << (lpn_worst < 1e-8 * (high - low) ? "yes" : "no") << '\n';
+    std::cerr << "LPN: largest difference " << lpn_worst / (high - low)
+              << " of the range\n";
     std::cerr << "largest difference " << worst / (high - low)
               << " of the range\n";
   }

@@ -31,6 +31,10 @@ namespace kessel::oned
     /// ...) and the name of its data table.
     std::string outlet_condition = "NOBOUND";
     std::string outlet_table;
+    /// LPN outlets (Kessel only; svOneDSolver's files cannot hold them):
+    /// the svZeroDSolver JSON network and its FLOW condition that takes the
+    /// outlet flow (empty: its only one).
+    std::string outlet_network, outlet_network_inlet;
     /// svOneDSolver's upstreamSeg (used by STENOSIS).
     unsigned int upstream_segment = 0;
 
