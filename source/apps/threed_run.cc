@@ -285,14 +285,31 @@ namespace kessel::apps
           }
         monitor.emplace(outlets, period, periodicity_tolerance);
         total_steps = maximum_cycles * steps_per_cycle;
+        std::vector<lumped::LinearOutlet> networks;
+        for (const auto &o : outlets)
+          networks.push_back(o.model.linear_system());
+        const bool star = !outlets.empty() &&
+                          std::all_of(networks.begin(),
+                                      networks.end(),
+                                      [](const auto &l) { return l.d > 0.; });
+        if (star)
+          {
+            // The whole outlet system's slowest mode: the star network of
+            // the watched outlets (doc/initial.md).
+            const double tau =
+              initial::OutletShooting(networks, period).time_constants().at(0);
+            print << "Outlet system (star network of the watched outlets): "
+                     "slowest time constant "
+                  << std::setprecision(4) << tau << " s (tau/T "
+                  << std::setprecision(3) << tau / period
+                  << "); from rest about "
+                  << std::ceil(-tau / period * std::log(periodicity_tolerance))
+                  << " cycles to the tolerance\n"
+                  << std::defaultfloat;
+          }
         if (outlet_acceleration == "surrogate-newton" && !outlets.empty())
           {
-            std::vector<lumped::LinearOutlet> networks;
-            for (const auto &o : outlets)
-              networks.push_back(o.model.linear_system());
-            if (std::all_of(networks.begin(),
-                            networks.end(),
-                            [](const auto &l) { return l.d > 0.; }))
+            if (star)
               {
                 shooting.emplace(networks, period);
                 for (const unsigned int k : monitored)

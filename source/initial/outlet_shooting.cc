@@ -79,6 +79,7 @@ namespace kessel::initial
                   o.b[r] * outlets[j].c[c] / (o.d * conductance * outlets[j].d);
           }
       }
+    star = M;
     // RK4 with a step well below the fastest time constant.
     double fastest = 1e300;
     for (unsigned int k = 0; k < m; ++k)
@@ -144,5 +145,16 @@ namespace kessel::initial
   OutletShooting::cycle_map() const
   {
     return map;
+  }
+
+
+
+  std::vector<double>
+  OutletShooting::time_constants() const
+  {
+    lumped::LinearOutlet l;
+    l.M = star;
+    l.b.reinit(star.m());
+    return l.time_constants();
   }
 } // namespace kessel::initial

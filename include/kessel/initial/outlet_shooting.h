@@ -54,8 +54,14 @@ namespace kessel::initial
     const dealii::FullMatrix<double> &
     cycle_map() const;
 
+    /// The time constants (s, slowest first) of the star network: the
+    /// whole outlet system's modes, whose slowest predicts the cycles from
+    /// rest better than any single outlet's (the outlets exchange flow).
+    std::vector<double>
+    time_constants() const;
+
   private:
-    dealii::FullMatrix<double> map, newton;
+    dealii::FullMatrix<double> star, map, newton;
   };
 } // namespace kessel::initial
 
