@@ -296,16 +296,19 @@ namespace kessel::apps
           {
             // The whole outlet system's slowest mode: the star network of
             // the watched outlets (doc/initial.md).
-            const double tau =
-              initial::OutletShooting(networks, period).time_constants().at(0);
-            print << "Outlet system (star network of the watched outlets): "
-                     "slowest time constant "
-                  << std::setprecision(4) << tau << " s (tau/T "
-                  << std::setprecision(3) << tau / period
-                  << "); from rest about "
-                  << std::ceil(-tau / period * std::log(periodicity_tolerance))
-                  << " cycles to the tolerance\n"
-                  << std::defaultfloat;
+            const auto taus =
+              initial::OutletShooting(networks, period).time_constants();
+            const double tau = taus.empty() ? 0. : taus.front();
+            if (tau > 0.)
+              print << "Outlet system (star network of the watched outlets): "
+                       "slowest time constant "
+                    << std::setprecision(4) << tau << " s (tau/T "
+                    << std::setprecision(3) << tau / period
+                    << "); from rest about "
+                    << std::ceil(-tau / period *
+                                 std::log(periodicity_tolerance))
+                    << " cycles to the tolerance\n"
+                    << std::defaultfloat;
           }
         if (outlet_acceleration == "surrogate-newton" && !outlets.empty())
           {

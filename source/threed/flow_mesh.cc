@@ -326,7 +326,16 @@ namespace kessel::threed
       if (!mesh.warnings.empty() && mesh.warnings.back().empty())
         mesh.warnings.pop_back();
       if (cache && mesh.cache_note.rfind("Mesh: read", 0) != 0)
-        write_cached(source, mesh);
+        try
+          {
+            write_cached(source, mesh);
+          }
+        catch (const std::exception &)
+          {
+            // A full disk: the run goes on without the kept mesh.
+            mesh.cache_note =
+              "Mesh: made; it could not be kept in " + source.cache_file;
+          }
       AssertThrow(mesh.serial.vertices_per_cell == 4 ||
                     mesh.serial.vertices_per_cell == 8,
                   dealii::ExcMessage("Unsupported cell type."));
