@@ -45,8 +45,7 @@ namespace kessel::apps
               c.network(period) :
               periodicity::OutletModel::make_coronary(c.coronary())
                 .linear_system();
-          return std::make_shared<coupling::LinearNetworkOutlet>(
-            system, system.steady_state(0., system.sources_at(0.)));
+          return std::make_shared<coupling::LinearNetworkOutlet>(system);
         }
       // The capacitor starts at the distal pressure at t = 0.
       const auto rcr = c.rcr();
@@ -269,9 +268,18 @@ namespace kessel::apps
               }
             else if (c != outlet_conditions.end() && c->second.type == "LPN")
               {
-                outlets.push_back({c->first,
-                                   periodicity::OutletModel::make_network(
-                                     c->second.network(period), period)});
+                // The network the run steps (read once, with the outlets).
+                const coupling::LinearNetworkOutlet *network = nullptr;
+                for (const auto &[id, model] : simulation->outlets)
+                  if (simulation->mesh.serial.faces.at(id).name == c->first)
+                    network =
+                      dynamic_cast<const coupling::LinearNetworkOutlet *>(
+                        model.get());
+                AssertThrow(network != nullptr, dealii::ExcInternalError());
+                outlets.push_back(
+                  {c->first,
+                   periodicity::OutletModel::make_network(network->system,
+                                                          period)});
                 monitored.push_back(k);
               }
             else if (c != outlet_conditions.end() &&

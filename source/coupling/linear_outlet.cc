@@ -20,6 +20,13 @@ namespace kessel::coupling
 
 
 
+  LinearNetworkOutlet::LinearNetworkOutlet(const lumped::LinearOutlet &system)
+    : LinearNetworkOutlet(system,
+                          system.steady_state(0., system.sources_at(0.)))
+  {}
+
+
+
   void
   LinearNetworkOutlet::begin_step(const double time,
                                   const double dt,

@@ -152,8 +152,7 @@ namespace kessel::oned
                                                period);
           if (period > 0.)
             periodic = periodicity::OutletModel::make_network(system, period);
-          return std::make_unique<coupling::LinearNetworkOutlet>(
-            system, system.steady_state(0., system.sources_at(0.)));
+          return std::make_unique<coupling::LinearNetworkOutlet>(system);
         }
       const std::string where = "segment '" + segment.name + "' (" + type +
                                 "; table '" + segment.outlet_table + "')";
@@ -242,8 +241,7 @@ namespace kessel::oned
           // capacitors start at rest (at P_v).
           periodic          = periodicity::OutletModel::make_coronary(p);
           const auto system = periodic->linear_system();
-          return std::make_unique<coupling::LinearNetworkOutlet>(
-            system, system.steady_state(0., system.sources_at(0.)));
+          return std::make_unique<coupling::LinearNetworkOutlet>(system);
         }
       AssertThrow(false,
                   dealii::ExcMessage(where + ": the outlet condition '" + type +

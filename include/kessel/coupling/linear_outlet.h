@@ -20,6 +20,8 @@ namespace kessel::coupling
     /// @p state: the network's states at the start (capacitor pressures).
     LinearNetworkOutlet(const lumped::LinearOutlet   &system,
                         const dealii::Vector<double> &state);
+    /// At rest: the steady state of Q = 0 and the sources at t = 0.
+    explicit LinearNetworkOutlet(const lumped::LinearOutlet &system);
 
     void
     begin_step(const double time,
