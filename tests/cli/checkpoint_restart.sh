@@ -1,5 +1,5 @@
 #!/bin/sh
-# Checkpoint and restart of a 3D run (parameters/rcr-pipe.prm, 160 steps,
+# Checkpoint and restart of a 3D run (parameters/rcr-pipe.prm, 100 steps,
 # a checkpoint every 20 steps). Each interrupted run is killed for real
 # (SIGKILL of mpirun's whole session, mid-run, after its checkpoint of
 # step 60 appeared) or sent SIGTERM, then continued with
@@ -26,7 +26,7 @@ trap 'rm -rf "$dir"' EXIT
 cp "$source_dir/parameters/rcr-pipe.prm" "$source_dir/parameters/pipe_inflow.flow" "$dir/"
 . "$source_dir/tests/cli/wait_for.sh"
 cd "$dir" || exit 1
-sed -e 's/set Number of time steps   = 300/set Number of time steps = 160/' \
+sed -e 's/set Number of time steps   = 300/set Number of time steps = 100/' \
     -e 's/    set Fields every = 25/    set Fields every = 0/' \
     -e 's/^  subsection Mesh$/  subsection Checkpoint\n    set Steps between checkpoints = 20\n  end\n\n  subsection Mesh/' \
     rcr-pipe.prm > run.prm

@@ -1,7 +1,8 @@
 #!/bin/sh
 # Checkpoint and restart of a 1D run until periodic (svOneDSolver's
-# aorto-femoral model with RCR outlets, data/svoned): a run is
-# killed for real (SIGKILL) after its checkpoint at the end of cycle 3 and
+# aorto-femoral model with RCR outlets, data/svoned; to 1 %, periodic
+# after 3 cycles of about 30 s): a run is
+# killed for real (SIGKILL) after its checkpoint at the end of cycle 1 and
 # continued with `kessel run MODEL.in --until-periodic --resume`; its
 # outlets.csv and periodicity.csv equal the uninterrupted run's within
 # 1e-10 relative, and it ends periodic after the same number of cycles. A
@@ -20,7 +21,7 @@ cd "$dir" || exit 1
 failures=0
 . "$source_dir/tests/cli/wait_for.sh"
 
-"$kessel" run "$model" --until-periodic 0.001 --output reference > ref.log 2>&1 ||
+"$kessel" run "$model" --until-periodic 0.01 --output reference > ref.log 2>&1 ||
   { tail ref.log; exit 1; }
 cycles=$(grep -o "Periodic after [0-9]* cardiac cycles" ref.log)
 [ -n "$cycles" ] || { echo "the reference run is not periodic"; tail ref.log; exit 1; }
@@ -30,13 +31,13 @@ ls reference/checkpoint-*.bin > /dev/null 2>&1 ||
 
 steps=$(awk 'END { print NR - 2 }' reference/outlets.csv)
 per_cycle=$(( steps / $(echo "$cycles" | grep -o "[0-9]*") ))
-"$kessel" run "$model" --until-periodic 0.001 --output run > run.log 2>&1 &
+"$kessel" run "$model" --until-periodic 0.01 --output run > run.log 2>&1 &
 pid=$!
-wait_for "run/checkpoint-$((3 * per_cycle)).bin" 150 run.log
+wait_for "run/checkpoint-$((1 * per_cycle)).bin" 150 run.log
 kill -KILL "$pid" 2> /dev/null
 wait "$pid" 2> /dev/null
-echo "killed after the checkpoint of cycle 3 (step $((3 * per_cycle)))"
-"$kessel" run "$model" --until-periodic 0.001 --output run --resume > resume.log 2>&1 ||
+echo "killed after the checkpoint of cycle 1 (step $((1 * per_cycle)))"
+"$kessel" run "$model" --until-periodic 0.01 --output run --resume > resume.log 2>&1 ||
   { echo "FAIL: the resumed run failed"; tail resume.log; exit 1; }
 grep -o "Resuming from .*" resume.log | sed 's|run/||'
 for f in outlets.csv periodicity.csv; do

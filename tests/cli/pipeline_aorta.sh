@@ -1,6 +1,6 @@
 #!/bin/sh
 # The default demo, parameters/pipeline-aorta.prm (built-in aorta-like
-# model, four RCR outlets with tau/T = 2), through `kessel pipeline` with
+# model, four RCR outlets with tau/T = 2; its mesh coarser), through `kessel pipeline` with
 # Initial condition = compare. Asserts (Pfaller et al. 2021; the issue's
 # bounds, not exact counts):
 # - the 1D-mapped start reaches an asymptotic error <= 1 % in at most 2
@@ -21,8 +21,16 @@ kessel=$1
 source_dir=$(dirname "$0")/../..
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cp "$source_dir/parameters/pipeline-aorta.prm" \
-   "$source_dir/parameters/pipe_inflow.flow" "$work/"
+# The demo's model on a coarser mesh (1,724 instead of 3,255 nodes), so
+# that the suite stays within its time: the same cycle counts as the demo
+# (doc/verification.md) in about half the time.
+sed -e 's/^  set Edge size           = 0.35$/  set Edge size           = 0.5/' \
+    -e 's/^  set Elements per circle = 10$/  set Elements per circle = 8/' \
+    "$source_dir/parameters/pipeline-aorta.prm" > "$work/pipeline-aorta.prm"
+grep -q "Edge size           = 0.5" "$work/pipeline-aorta.prm" &&
+  grep -q "Elements per circle = 8" "$work/pipeline-aorta.prm" ||
+  { echo "could not coarsen the demo's mesh"; exit 1; }
+cp "$source_dir/parameters/pipe_inflow.flow" "$work/"
 "$kessel" pipeline "$work/pipeline-aorta.prm" > "$work/log.txt" 2>&1 ||
   { tail -30 "$work/log.txt"; exit 1; }
 results="$work/pipeline-aorta-results"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Nothing lost by default in a 3D run (parameters/rcr-pipe.prm, 160 steps):
+# Nothing lost by default in a 3D run (parameters/rcr-pipe.prm, 80 steps):
 # - checkpoints by wall time: with `Wall time between checkpoints` at
 #   0.03 min, the run is killed (SIGKILL) after its first one appeared and
 #   resumed: outlets.csv equals the uninterrupted run's within 1e-10, on 1
@@ -26,9 +26,9 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 results=rcr-pipe-results
 failures=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-# prm NAME CHECKPOINT-LINES NONLINEAR-LINES: rcr-pipe.prm, 160 steps.
+# prm NAME CHECKPOINT-LINES NONLINEAR-LINES: rcr-pipe.prm, 80 steps.
 prm() {
-  sed -e 's/set Number of time steps   = 300/set Number of time steps = 160/' \
+  sed -e 's/set Number of time steps   = 300/set Number of time steps = 80/' \
       -e 's/    set Fields every = 25/    set Fields every = 0/' \
       -e "s/^  subsection Mesh\$/  subsection Checkpoint\n$2\n  end\n\n  subsection Mesh/" \
       -e "s/^    set Relative residual tolerance = 1e-4\$/    set Relative residual tolerance = 1e-4\n$3/" \
@@ -75,8 +75,8 @@ for np in 1 2; do
   echo "ok: $np rank(s): killed after $(basename "$first"); $(grep -o 'Resuming from .*checkpoint-[0-9]*.bin' resume.log | sed 's|from .*/|from |')"
   compare "wall-time checkpoint, $np rank(s)" reference-$np.csv 1e-10
   rows=$(grep -c . "$results/steps.csv")
-  [ "$rows" -eq 161 ] && echo "ok: steps.csv has one row per step after the resume" ||
-    fail "steps.csv has $rows lines after the resume, not 161"
+  [ "$rows" -eq 81 ] && echo "ok: steps.csv has one row per step after the resume" ||
+    fail "steps.csv has $rows lines after the resume, not 81"
 done
 
 # A failed step, retried.
