@@ -22,6 +22,9 @@
 #   aorta     the SimVascular demo aorta remeshed at AORTA_EDGE (default
 #             0.11 cm, about 100k nodes), its RCRs; aorta300k: edge 0.075
 # Steps of 0.005 s (aorta: 0.00294 s), TOL 1e-4 (the issue's tolerance).
+# REBUILD="when slower" runs Kessel with that Linear solver / Rebuild
+# preconditioner rule (the case converted by `kessel convert`); default:
+# solver.xml itself, whose rule is every step.
 #
 # Needs the peer binary svmultiphysics from the project's reference
 # collection (../shared/peers/bin beside the clone, or SVMP=path); without
@@ -39,6 +42,7 @@ fi
 steps=${STEPS:-10}
 tol=${TOL:-1e-4}
 cases=${CASES:-pipe cylinder tree aorta}
+rebuild=${REBUILD:-}
 data=$source_dir/data
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -189,8 +193,19 @@ for c in $cases; do
         END { printf "%-9s %-6s %5d %8d %8.3f %8.3f %8.2f %9.1f %9.0f %6s\n", c, "svMP", np, n, s, run, newton / steps, lin / steps, mem / 1024, "" }' \
         "$np-procs/histor.dat"
     fi
+    input=solver.xml
+    if [ -n "$rebuild" ]; then
+      # The same case through `kessel convert`, with the preconditioner's
+      # rebuild rule set.
+      "$kessel" convert solver.xml --output kessel.prm > convert.log 2>&1 ||
+        { echo "kessel convert failed on $c:"; tail -5 convert.log; exit 1; }
+      sed -i "s/^  subsection Nonlinear solver\$/  subsection Linear solver\n    set Rebuild preconditioner = $rebuild\n  end\n  subsection Nonlinear solver/" kessel.prm
+      grep -q "Rebuild preconditioner = $rebuild" kessel.prm ||
+        { echo "could not set the rebuild rule in kessel.prm"; exit 1; }
+      input=kessel.prm
+    fi
     start=$(date +%s.%N)
-    /usr/bin/time -f "%M" -o mem.txt mpirun --bind-to none -np "$np" "$kessel" run solver.xml > kessel.log 2>&1 ||
+    /usr/bin/time -f "%M" -o mem.txt mpirun --bind-to none -np "$np" "$kessel" run "$input" > kessel.log 2>&1 ||
       { echo "Kessel failed on $c:"; tail -5 kessel.log; }
     end=$(date +%s.%N)
     kessel_time=$(echo "$start $end $steps" | awk '{ printf "%.4f", ($2 - $1) / $3 }')

@@ -31,12 +31,30 @@ namespace kessel::threed
                       "100",
                       dealii::Patterns::Integer(2),
                       "Krylov vectors kept before FGMRES restarts.");
-    prm.declare_entry("Rebuild preconditioner",
-                      "every step",
-                      dealii::Patterns::Selection("every step|every iteration"),
-                      "When the AMG hierarchies are rebuilt: once per time "
-                      "step (reused by its Newton iterations) or at every "
-                      "Newton iteration.");
+    prm.declare_entry(
+      "Rebuild preconditioner",
+      "every step",
+      dealii::Patterns::Selection("every step|every iteration|when slower"),
+      "When the AMG hierarchies and the Schur complement approximation are "
+      "rebuilt: once per time step (reused by its Newton iterations), at "
+      "every Newton iteration, or when slower: kept over time steps until "
+      "FGMRES needs more than Slower factor times the iterations per Newton "
+      "iteration of the step they were built in, or for Reuse limit steps "
+      "(rebuilt after a failed step and after every checkpoint, and "
+      "checkpoints by wall time wait for a rebuild, so that a resumed run "
+      "repeats the uninterrupted one; a checkpoint at a signal or a failed "
+      "step is resumed within the solver tolerance, not bit for bit).");
+    prm.declare_entry("Reuse limit",
+                      "10",
+                      dealii::Patterns::Integer(1),
+                      "With when slower: the most time steps one "
+                      "preconditioner serves (dimensionless).");
+    prm.declare_entry("Slower factor",
+                      "1.5",
+                      dealii::Patterns::Double(1.),
+                      "With when slower: the growth of the FGMRES iterations "
+                      "per Newton iteration that rebuilds the preconditioner "
+                      "(dimensionless).");
     prm.leave_subsection();
   }
 
@@ -50,6 +68,9 @@ namespace kessel::threed
     max_iterations  = prm.get_integer("Maximum iterations");
     restart         = prm.get_integer("Restart");
     every_iteration = prm.get("Rebuild preconditioner") == "every iteration";
+    when_slower     = prm.get("Rebuild preconditioner") == "when slower";
+    reuse_limit     = prm.get_integer("Reuse limit");
+    slower_factor   = prm.get_double("Slower factor");
     prm.leave_subsection();
   }
 
@@ -203,7 +224,8 @@ namespace kessel::threed
     const std::vector<std::vector<bool>> &velocity_modes,
     const CouplingVectors                &coupling_vectors)
   {
-    this->matrix = &matrix;
+    this->matrix    = &matrix;
+    pressure_factor = 1.;
     {
       dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
       data.elliptic              = false;
@@ -327,6 +349,14 @@ namespace kessel::threed
 
 
   void
+  BlockPreconditioner::set_pressure_factor(const double factor)
+  {
+    pressure_factor = factor;
+  }
+
+
+
+  void
   BlockPreconditioner::vmult(BlockVector &dst, const BlockVector &src) const
   {
     schur_amg.vmult(dst.block(1), src.block(1));
@@ -351,6 +381,8 @@ namespace kessel::threed
               dst.block(1).add(-d, schur_t[i]);
           }
       }
+    if (pressure_factor != 1.)
+      dst.block(1) *= pressure_factor;
     matrix->block(0, 1).vmult(tmp, dst.block(1));
     tmp.sadd(-1., 1., src.block(0));
     velocity_amg.vmult(dst.block(0), tmp);

@@ -77,7 +77,21 @@ namespace kessel::threed
     unsigned int               inlet_id = dealii::numbers::invalid_unsigned_int;
     std::shared_ptr<InflowProfile>                                 inlet;
     std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
-    BlockPreconditioner                         preconditioner;
+    BlockPreconditioner preconditioner;
+    /// The caps' coupling vectors (fixed by the mesh; built at the first
+    /// step after setup(), kept with the preconditioner that refers to them).
+    std::unique_ptr<CouplingVectors> couplings;
+    /// Reuse of the preconditioner over steps (when slower): steps it has
+    /// served, the continuity scale it was built with, FGMRES iterations
+    /// per Newton iteration of its first step and of the last step, and a
+    /// rebuild asked for (after setup, a failed step or a checkpoint).
+    struct PreconditionerAge
+    {
+      unsigned int steps            = 0;
+      double       continuity_scale = 1.;
+      double       built_rate = 0., last_rate = 0.;
+      bool         rebuild = true;
+    } preconditioner_age;
     dealii::TimerOutput                         timer;
     double                                      time           = 0.;
     unsigned int                                step           = 0;

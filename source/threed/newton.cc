@@ -51,12 +51,18 @@ namespace kessel::threed
         }
 
     BlockVector         rate_new(d->old_rate);
-    std::vector<Vector> coupling_vectors;
     std::vector<double> scales;
-    for (const auto &cap : d->caps)
-      if (cap.outlet)
-        coupling_vectors.push_back(cap.coupling);
-    const CouplingVectors couplings(coupling_vectors);
+    if (!d->couplings)
+      {
+        std::vector<Vector> coupling_vectors;
+        for (const auto &cap : d->caps)
+          if (cap.outlet)
+            coupling_vectors.push_back(cap.coupling);
+        d->couplings = std::make_unique<CouplingVectors>(coupling_vectors);
+      }
+    const CouplingVectors &couplings = *d->couplings;
+    auto                  &age       = d->preconditioner_age;
+    bool                   built     = false;
     double momentum0 = 0., continuity0 = 0., previous_relative_residual = 1.;
     // The continuity rows scaled so that both blocks weigh alike in the
     // Krylov solver's norm (their residuals differ by orders of magnitude,
@@ -156,14 +162,23 @@ namespace kessel::threed
 
         {
           dealii::TimerOutput::Scope scope(d->timer, "preconditioner");
-          // Once per step, at every iteration if asked, and with every
-          // refreshed tangent of modified Newton.
-          if (it == 0 || p.linear.every_iteration ||
-              (p.reuse_tangent && fresh_tangent) ||
+          // Once per step (or when slower: when due), at every iteration if
+          // asked, and with every refreshed tangent of modified Newton.
+          if ((it == 0 && preconditioner_rebuild_due()) ||
+              p.linear.every_iteration ||
+              (it > 0 && p.reuse_tangent && fresh_tangent) ||
               !d->preconditioner.initialized())
-            d->preconditioner.initialize(d->jacobian,
-                                         d->velocity_modes,
-                                         couplings);
+            {
+              d->preconditioner.initialize(d->jacobian,
+                                           d->velocity_modes,
+                                           couplings);
+              age.steps            = 0;
+              age.continuity_scale = continuity_scale;
+              age.rebuild          = false;
+              built                = true;
+            }
+          d->preconditioner.set_pressure_factor(age.continuity_scale /
+                                                continuity_scale);
           d->preconditioner.set_scales(scales);
         }
         {
@@ -194,7 +209,15 @@ namespace kessel::threed
       }
     report.wall_time = wall.wall_time();
     if (!report.converged)
-      return report;
+      {
+        age.rebuild = true;
+        return report;
+      }
+    age.last_rate =
+      safe_ratio(report.linear_iterations, report.newton_iterations);
+    if (built)
+      age.built_rate = age.last_rate;
+    ++age.steps;
 
     d->old_rate     = rate_new;
     d->old_solution = d->solution;

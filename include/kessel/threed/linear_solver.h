@@ -23,6 +23,13 @@ namespace kessel::threed
     /// Rebuild the AMG hierarchies at every Newton iteration instead of
     /// once per time step.
     bool every_iteration = false;
+    /// Keep the preconditioner of an earlier step while FGMRES needs at most
+    /// slower_factor times the iterations per Newton iteration of the step it
+    /// was built in, for at most reuse_limit steps (its set-up is a quarter
+    /// of a step on small meshes, and the matrix changes little per step).
+    bool         when_slower   = false;
+    unsigned int reuse_limit   = 10;
+    double       slower_factor = 1.5;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
@@ -122,8 +129,15 @@ namespace kessel::threed
     bool
     initialized() const;
 
+    /// A preconditioner built with the continuity rows scaled by s_built,
+    /// applied to a system scaled by s: its Schur complement approximation
+    /// scales with s, so the pressure part is multiplied by s_built / s.
+    void
+    set_pressure_factor(const double factor);
+
   private:
-    const BlockMatrix                        *matrix = nullptr;
+    const BlockMatrix                        *matrix          = nullptr;
+    double                                    pressure_factor = 1.;
     dealii::TrilinosWrappers::PreconditionAMG velocity_amg, schur_amg;
     std::unique_ptr<Epetra_CrsMatrix>         schur;
     const CouplingVectors                    *vectors = nullptr;

@@ -217,6 +217,17 @@ namespace kessel::threed
     dealii::TimerOutput &
     timer();
 
+    /// With `Rebuild preconditioner = when slower`: whether the next step
+    /// builds a new preconditioner (always true otherwise). A checkpoint
+    /// taken then is resumed exactly: the resumed run builds its own too.
+    bool
+    preconditioner_rebuild_due() const;
+
+    /// The next step builds a new preconditioner (after a checkpoint, so
+    /// that the run and its resumed copy agree).
+    void
+    rebuild_preconditioner();
+
   private:
     /// One attempt at a step of length @p dt (equal to the parameters'
     /// time step, which the assembly reads) from the committed state:
