@@ -22,9 +22,9 @@
 #   aorta     the SimVascular demo aorta remeshed at AORTA_EDGE (default
 #             0.11 cm, about 100k nodes), its RCRs; aorta300k: edge 0.075
 # Steps of 0.005 s (aorta: 0.00294 s), TOL 1e-4 (the tolerance).
-# REBUILD="when slower" runs Kessel with that Linear solver / Rebuild
+# REBUILD="every step" runs Kessel with that Linear solver / Rebuild
 # preconditioner rule (the case converted by `kessel convert`); default:
-# solver.xml itself, whose rule is every step.
+# solver.xml itself, with Kessel's default rule (when slower).
 #
 # Needs the peer binary svmultiphysics from the project's reference
 # collection (../shared/peers/bin beside the clone, or SVMP=path); without

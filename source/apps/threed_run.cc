@@ -486,9 +486,6 @@ namespace kessel::apps
     };
     const auto checkpoint = [&]() {
       since_checkpoint.restart();
-      // A preconditioner kept over steps cannot be saved: the next step
-      // builds a new one, as the resumed run will.
-      solver.rebuild_preconditioner();
       dealii::Timer    writing;
       ThreeDCheckpoint c;
       c.solver      = solver.save_state();
@@ -617,9 +614,7 @@ namespace kessel::apps
         interrupted = interrupt.requested(comm);
         if ((checkpoint_every > 0 && r.step % checkpoint_every == 0) ||
             (monitor && r.step % steps_per_cycle == 0 && !periodic) ||
-            interrupted ||
-            (checkpoint_due() && n + 1 < total_steps &&
-             solver.preconditioner_rebuild_due()))
+            interrupted || (checkpoint_due() && n + 1 < total_steps))
           checkpoint();
         if (interrupted)
           {

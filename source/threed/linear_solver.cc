@@ -33,17 +33,16 @@ namespace kessel::threed
                       "Krylov vectors kept before FGMRES restarts.");
     prm.declare_entry(
       "Rebuild preconditioner",
-      "every step",
+      "when slower",
       dealii::Patterns::Selection("every step|every iteration|when slower"),
       "When the AMG hierarchies and the Schur complement approximation are "
       "rebuilt: once per time step (reused by its Newton iterations), at "
       "every Newton iteration, or when slower: kept over time steps until "
       "FGMRES needs more than Slower factor times the iterations per Newton "
-      "iteration of the step they were built in, or for Reuse limit steps "
-      "(rebuilt after a failed step and after every checkpoint, and "
-      "checkpoints by wall time wait for a rebuild, so that a resumed run "
-      "repeats the uninterrupted one; a checkpoint at a signal or a failed "
-      "step is resumed within the solver tolerance, not bit for bit).");
+      "iteration of the step they were built in, for at most Reuse limit "
+      "steps, and rebuilt after a failed step or a change of the step "
+      "length. A checkpoint holds what the kept one was built from, so that "
+      "a resumed run repeats the uninterrupted one.");
     prm.declare_entry("Reuse limit",
                       "10",
                       dealii::Patterns::Integer(1),

@@ -111,8 +111,9 @@ namespace kessel::threed
     dealii::TimerOutput::Scope scope(d->timer, "setup");
     d->owned_dof_vertex.clear();
     d->couplings.reset();
-    d->preconditioner_age = {};
-    const bool simplex    = d->mesh.simplex;
+    d->preconditioner_age = d->committed_age = {};
+    d->origin = d->committed_origin = nullptr;
+    const bool simplex              = d->mesh.simplex;
     if (simplex)
       {
         d->fe =
@@ -530,26 +531,6 @@ namespace kessel::threed
   NavierStokes::n_dofs() const
   {
     return d->dof.n_dofs();
-  }
-
-
-
-  bool
-  NavierStokes::preconditioner_rebuild_due() const
-  {
-    const auto &linear = d->parameters.linear;
-    const auto &age    = d->preconditioner_age;
-    return !linear.when_slower || !d->preconditioner.initialized() ||
-           age.rebuild || age.steps >= linear.reuse_limit ||
-           age.last_rate > linear.slower_factor * age.built_rate;
-  }
-
-
-
-  void
-  NavierStokes::rebuild_preconditioner()
-  {
-    d->preconditioner_age.rebuild = true;
   }
 
 

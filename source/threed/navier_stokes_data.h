@@ -81,17 +81,41 @@ namespace kessel::threed
     /// The caps' coupling vectors (fixed by the mesh; built at the first
     /// step after setup(), kept with the preconditioner that refers to them).
     std::unique_ptr<CouplingVectors> couplings;
+    const CouplingVectors &
+    coupling_vectors()
+    {
+      if (!couplings)
+        {
+          std::vector<Vector> vectors;
+          for (const auto &cap : caps)
+            if (cap.outlet)
+              vectors.push_back(cap.coupling);
+          couplings = std::make_unique<CouplingVectors>(vectors);
+        }
+      return *couplings;
+    }
     /// Reuse of the preconditioner over steps (when slower): steps it has
     /// served, the continuity scale it was built with, FGMRES iterations
     /// per Newton iteration of its first step and of the last step, and a
-    /// rebuild asked for (after setup, a failed step or a checkpoint).
+    /// rebuild asked for (after setup, a failed step or a new step length).
     struct PreconditionerAge
     {
       unsigned int steps            = 0;
       double       continuity_scale = 1.;
       double       built_rate = 0., last_rate = 0.;
       bool         rebuild = true;
-    } preconditioner_age;
+    };
+    /// What the kept preconditioner was built from: the committed state
+    /// and the Newton iterate of that step, its length and scale.
+    struct PreconditionerOrigin
+    {
+      BlockVector old_solution, old_rate, solution;
+      double      dt = 0., continuity_scale = 1.;
+    };
+    /// The working age and origin, and those of the last committed step
+    /// (what a checkpoint saves; a failed attempt does not commit).
+    PreconditionerAge preconditioner_age, committed_age;
+    std::shared_ptr<const PreconditionerOrigin> origin, committed_origin;
     dealii::TimerOutput                         timer;
     double                                      time           = 0.;
     unsigned int                                step           = 0;

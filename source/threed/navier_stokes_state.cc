@@ -101,48 +101,104 @@ namespace kessel::threed
 
 
 
+  namespace
+  {
+    /// The values of @p vectors at every (vertex, component) of the serial
+    /// mesh, on rank 0 (empty elsewhere): 4 * vectors.size() per vertex,
+    /// the vectors' four components in turn. Collective.
+    template <typename Data>
+    std::vector<double>
+    gather_by_vertex(Data &d, const std::vector<const BlockVector *> &vectors)
+    {
+      const std::size_t   m = vectors.size();
+      std::vector<double> local;
+      for_owned_dofs(d,
+                     [&](const auto         dof,
+                         const unsigned int vertex,
+                         const unsigned int component) {
+                       local.push_back(4. * vertex + component);
+                       for (const BlockVector *v : vectors)
+                         local.push_back((*v)(dof));
+                     });
+      const auto gathered = dealii::Utilities::MPI::gather(d.comm, local, 0);
+      std::vector<double> values;
+      if (dealii::Utilities::MPI::this_mpi_process(d.comm) != 0)
+        return values;
+      const std::size_t n = d.mesh.serial.points.size();
+      values.assign(4 * m * n, 0.);
+      std::vector<bool> seen(4 * n, false);
+      for (const auto &part : gathered)
+        for (std::size_t k = 0; k + m < part.size(); k += m + 1)
+          {
+            const auto        i      = static_cast<std::size_t>(part[k]);
+            const std::size_t vertex = i / 4, component = i % 4;
+            for (std::size_t j = 0; j < m; ++j)
+              values[4 * m * vertex + 4 * j + component] = part[k + 1 + j];
+            seen[i] = true;
+          }
+      AssertThrow(std::all_of(seen.begin(),
+                              seen.end(),
+                              [](bool b) { return b; }),
+                  dealii::ExcMessage("Checkpoint: some vertices carry no "
+                                     "degree of freedom."));
+      return values;
+    }
+
+
+
+    /// The inverse of gather_by_vertex (every rank passes all values).
+    template <typename Data>
+    void
+    scatter_by_vertex(Data                             &d,
+                      const std::vector<double>        &values,
+                      const std::vector<BlockVector *> &vectors)
+    {
+      const std::size_t m = vectors.size();
+      const std::size_t n = d.mesh.serial.points.size();
+      AssertThrow(values.size() == 4 * m * n,
+                  dealii::ExcMessage("Checkpoint: it holds " +
+                                     std::to_string(values.size() / (4 * m)) +
+                                     " vertices, but the mesh has " +
+                                     std::to_string(n) +
+                                     " (a checkpoint of another mesh?)."));
+      for_owned_dofs(d,
+                     [&](const auto         dof,
+                         const unsigned int vertex,
+                         const unsigned int component) {
+                       for (std::size_t j = 0; j < m; ++j)
+                         (*vectors[j])(dof) =
+                           values[4 * m * vertex + 4 * j + component];
+                     });
+      for (BlockVector *v : vectors)
+        v->compress(dealii::VectorOperation::insert);
+    }
+  } // namespace
+
+
+
   NavierStokes::State
   NavierStokes::save_state() const
   {
-    // (vertex * 4 + component, u, u_t) triplets of the owned dofs.
-    std::vector<double> local;
-    const auto         &solution = d->old_solution;
-    const auto         &rate     = d->old_rate;
-    for_owned_dofs(*d,
-                   [&](const auto         dof,
-                       const unsigned int vertex,
-                       const unsigned int component) {
-                     local.push_back(4. * vertex + component);
-                     local.push_back(solution(dof));
-                     local.push_back(rate(dof));
-                   });
-    const auto gathered = dealii::Utilities::MPI::gather(d->comm, local, 0);
-
     State state;
-    state.time           = d->time;
-    state.step           = d->step;
+    state.values = gather_by_vertex(*d, {&d->old_solution, &d->old_rate});
+    state.time   = d->time;
+    state.step   = d->step;
     state.largest_inflow = d->largest_inflow;
     state.output_count   = d->output_count;
     state.pvd_records    = d->pvd_records;
-    if (dealii::Utilities::MPI::this_mpi_process(d->comm) == 0)
+    // The kept preconditioner's origin and age, so that the resumed run
+    // builds the same one.
+    if (const auto origin = d->committed_origin)
       {
-        const std::size_t n = d->mesh.serial.points.size();
-        state.values.assign(8 * n, 0.);
-        std::vector<bool> seen(4 * n, false);
-        for (const auto &part : gathered)
-          for (std::size_t k = 0; k + 2 < part.size(); k += 3)
-            {
-              const auto        i      = static_cast<std::size_t>(part[k]);
-              const std::size_t vertex = i / 4, component = i % 4;
-              state.values[8 * vertex + component]     = part[k + 1];
-              state.values[8 * vertex + 4 + component] = part[k + 2];
-              seen[i]                                  = true;
-            }
-        AssertThrow(std::all_of(seen.begin(),
-                                seen.end(),
-                                [](bool b) { return b; }),
-                    dealii::ExcMessage("Checkpoint: some vertices carry no "
-                                       "degree of freedom."));
+        state.preconditioner_origin = gather_by_vertex(
+          *d, {&origin->old_solution, &origin->old_rate, &origin->solution});
+        state.origin_dt      = origin->dt;
+        state.origin_scale   = origin->continuity_scale;
+        const auto &age      = d->committed_age;
+        state.age_steps      = age.steps;
+        state.age_built_rate = age.built_rate;
+        state.age_last_rate  = age.last_rate;
+        state.age_rebuild    = age.rebuild;
       }
     return state;
   }
@@ -152,23 +208,30 @@ namespace kessel::threed
   void
   NavierStokes::load_state(const State &state)
   {
-    const std::size_t n = d->mesh.serial.points.size();
-    AssertThrow(state.values.size() == 8 * n,
-                dealii::ExcMessage("Checkpoint: it holds " +
-                                   std::to_string(state.values.size() / 8) +
-                                   " vertices, but the mesh has " +
-                                   std::to_string(n) +
-                                   " (a checkpoint of another mesh?)."));
-    for_owned_dofs(*d,
-                   [&](const auto         dof,
-                       const unsigned int vertex,
-                       const unsigned int component) {
-                     d->solution(dof) = state.values[8 * vertex + component];
-                     d->old_rate(dof) =
-                       state.values[8 * vertex + 4 + component];
-                   });
-    d->solution.compress(dealii::VectorOperation::insert);
-    d->old_rate.compress(dealii::VectorOperation::insert);
+    if (!state.preconditioner_origin.empty() &&
+        d->parameters.linear.when_slower)
+      {
+        auto origin          = std::make_shared<Data::PreconditionerOrigin>();
+        origin->old_solution = d->old_solution;
+        origin->old_rate     = d->old_rate;
+        origin->solution     = d->solution;
+        scatter_by_vertex(*d,
+                          state.preconditioner_origin,
+                          {&origin->old_solution,
+                           &origin->old_rate,
+                           &origin->solution});
+        origin->dt               = state.origin_dt;
+        origin->continuity_scale = state.origin_scale;
+        d->committed_origin      = origin;
+        auto &age                = d->committed_age;
+        age.steps                = state.age_steps;
+        age.continuity_scale     = state.origin_scale;
+        age.built_rate           = state.age_built_rate;
+        age.last_rate            = state.age_last_rate;
+        age.rebuild              = state.age_rebuild;
+        rebuild_preconditioner_from_origin();
+      }
+    scatter_by_vertex(*d, state.values, {&d->solution, &d->old_rate});
     d->old_solution   = d->solution;
     d->time           = state.time;
     d->step           = state.step;

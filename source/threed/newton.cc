@@ -25,15 +25,35 @@ namespace kessel::threed
 
 
 
+  void
+  NavierStokes::compute_levels(BlockVector &rate_new, const double dt)
+  {
+    const auto  &p       = d->parameters;
+    const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
+    const double alpha_f = 1. / (1. + p.rho_infinity);
+    const double gamma   = 0.5 + alpha_m - alpha_f;
+    // u_t at n+1 from the generalised-alpha update, then the intermediate
+    // levels the residual is evaluated at.
+    rate_new = d->solution;
+    rate_new -= d->old_solution;
+    rate_new.sadd(1. / (gamma * dt), -(1. - gamma) / gamma, d->old_rate);
+    BlockVector level(d->old_solution);
+    level.sadd(1. - alpha_f, alpha_f, d->solution);
+    d->evaluation = level;
+    d->current    = d->solution;
+    level         = d->old_rate;
+    level.sadd(1. - alpha_m, alpha_m, rate_new);
+    d->rate = level;
+  }
+
+
+
   StepReport
   NavierStokes::attempt_step(const double dt)
   {
     dealii::Timer wall;
-    const auto   &p      = d->parameters;
-    const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
-    const double alpha_f = 1. / (1. + p.rho_infinity);
-    const double gamma   = 0.5 + alpha_m - alpha_f;
-    const double t_new   = d->time + dt;
+    const auto   &p     = d->parameters;
+    const double  t_new = d->time + dt;
 
     StepReport report;
     report.step = d->step + 1;
@@ -50,17 +70,9 @@ namespace kessel::threed
           cap.outlet->begin_step(d->time, dt, cap.flow_start);
         }
 
-    BlockVector         rate_new(d->old_rate);
-    std::vector<double> scales;
-    if (!d->couplings)
-      {
-        std::vector<Vector> coupling_vectors;
-        for (const auto &cap : d->caps)
-          if (cap.outlet)
-            coupling_vectors.push_back(cap.coupling);
-        d->couplings = std::make_unique<CouplingVectors>(coupling_vectors);
-      }
-    const CouplingVectors &couplings = *d->couplings;
+    BlockVector            rate_new(d->old_rate);
+    std::vector<double>    scales;
+    const CouplingVectors &couplings = d->coupling_vectors();
     auto                  &age       = d->preconditioner_age;
     bool                   built     = false;
     double momentum0 = 0., continuity0 = 0., previous_relative_residual = 1.;
@@ -80,18 +92,7 @@ namespace kessel::threed
     };
     for (unsigned int it = 0;; ++it)
       {
-        // u_t at n+1 from the generalised-alpha update, then the
-        // intermediate levels the residual is evaluated at.
-        rate_new = d->solution;
-        rate_new -= d->old_solution;
-        rate_new.sadd(1. / (gamma * dt), -(1. - gamma) / gamma, d->old_rate);
-        BlockVector level(d->old_solution);
-        level.sadd(1. - alpha_f, alpha_f, d->solution);
-        d->evaluation = level;
-        d->current    = d->solution;
-        level         = d->old_rate;
-        level.sadd(1. - alpha_m, alpha_m, rate_new);
-        d->rate = level;
+        compute_levels(rate_new, dt);
 
         // Residual (and tangent) with the outlet tractions P_k(Q_k) and
         // their rank-one derivatives.
@@ -169,13 +170,8 @@ namespace kessel::threed
               (it > 0 && p.reuse_tangent && fresh_tangent) ||
               !d->preconditioner.initialized())
             {
-              d->preconditioner.initialize(d->jacobian,
-                                           d->velocity_modes,
-                                           couplings);
-              age.steps            = 0;
-              age.continuity_scale = continuity_scale;
-              age.rebuild          = false;
-              built                = true;
+              build_preconditioner(continuity_scale, dt);
+              built = true;
             }
           d->preconditioner.set_pressure_factor(age.continuity_scale /
                                                 continuity_scale);
@@ -218,6 +214,8 @@ namespace kessel::threed
     if (built)
       age.built_rate = age.last_rate;
     ++age.steps;
+    d->committed_age    = age;
+    d->committed_origin = d->origin;
 
     d->old_rate     = rate_new;
     d->old_solution = d->solution;

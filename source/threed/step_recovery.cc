@@ -45,6 +45,10 @@ namespace kessel::threed
       BlockVector              solution, rate;
       double                   time = 0., largest_inflow = 0.;
       std::vector<std::string> outlets;
+      // What a checkpoint of the step before saves of the preconditioner
+      // kept over steps (substeps that succeed commit their own).
+      Data::PreconditionerAge                           age;
+      std::shared_ptr<const Data::PreconditionerOrigin> origin;
     };
     std::unique_ptr<Saved> saved;
     const auto             save = [&]() {
@@ -53,6 +57,8 @@ namespace kessel::threed
       saved->rate           = d->old_rate;
       saved->time           = d->time;
       saved->largest_inflow = d->largest_inflow;
+      saved->age            = d->committed_age;
+      saved->origin         = d->committed_origin;
       for (const auto &cap : d->caps)
         if (cap.outlet)
           {
@@ -62,12 +68,14 @@ namespace kessel::threed
           }
     };
     const auto restore = [&]() {
-      d->old_solution   = saved->solution;
-      d->solution       = saved->solution;
-      d->old_rate       = saved->rate;
-      d->time           = saved->time;
-      d->largest_inflow = saved->largest_inflow;
-      unsigned int k    = 0;
+      d->old_solution     = saved->solution;
+      d->solution         = saved->solution;
+      d->old_rate         = saved->rate;
+      d->time             = saved->time;
+      d->largest_inflow   = saved->largest_inflow;
+      d->committed_age    = saved->age;
+      d->committed_origin = saved->origin;
+      unsigned int k      = 0;
       for (auto &cap : d->caps)
         if (cap.outlet)
           {

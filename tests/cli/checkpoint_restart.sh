@@ -8,8 +8,11 @@
 # - killed and resumed on 1 rank, and on 2 ranks: every value within 1e-10
 #   relative (the restart is exact: the outlet histories are identical);
 # - killed on 2 ranks, resumed on 1: within 1e-6 relative of the 1-rank
-#   run (np = 1 and np = 2 differ by the linear solver's round-off; values
-#   near zero relative to 1e-6 of their column's largest);
+#   run (np = 1 and np = 2 differ by the linear solver's round-off, and
+#   the preconditioner kept over steps is built on another partition;
+#   values near zero relative to 1e-4 of their column's largest: the
+#   outlet flow at the end of the cycle, mass-balance noise of 1e-12 of
+#   its peak, differed by 1.3e-10 cm^3/s);
 # - SIGTERM: exit code 3 with a checkpoint of the current step, resumed
 #   exactly;
 # - a truncated newest checkpoint: the resume says so and takes the one
@@ -44,8 +47,8 @@ resume() { # resume NP
   mpirun -np "$1" --oversubscribe "$kessel" run run.prm --resume > resume.log 2>&1 ||
     { echo "the resumed run failed:"; tail -20 resume.log; exit 1; }
 }
-compare() { # compare TITLE REFERENCE TOLERANCE
-  if sh "$source_dir/tests/cli/compare_csv.sh" "$2" "$results/outlets.csv" "$3"; then
+compare() { # compare TITLE REFERENCE TOLERANCE [FLOOR]
+  if sh "$source_dir/tests/cli/compare_csv.sh" "$2" "$results/outlets.csv" "$3" "${4:-1e-6}"; then
     echo "ok: $1: outlets.csv equals the uninterrupted run's within $3 relative ($(wc -l < "$2") rows)"
     grep -o "Resuming from .*" resume.log | sed 's|.*/||; s|^|    |' 
   else
@@ -62,7 +65,7 @@ for np in 1 2; do
     { echo "expected the two newest checkpoints"; ls "$results"; exit 1; }
 done
 
-for case in "1 1 1e-10" "2 2 1e-10" "2 1 1e-6"; do
+for case in "1 1 1e-10 1e-6" "2 2 1e-10 1e-6" "2 1 1e-6 1e-4"; do
   set -- $case
   launch "$1"
   wait_for "$results/checkpoint-60.bin" 120 run.log
@@ -73,7 +76,7 @@ for case in "1 1 1e-10" "2 2 1e-10" "2 1 1e-6"; do
   resume "$2"
   grep -q "Resuming from .*checkpoint-[0-9]*.bin" resume.log ||
     { echo "FAIL: no resume message"; failures=$((failures + 1)); }
-  compare "killed at t = $last s on $1 rank(s), resumed on $2" "reference-$2.csv" "$3"
+  compare "killed at t = $last s on $1 rank(s), resumed on $2" "reference-$2.csv" "$3" "$4"
 done
 
 # SIGTERM (to kessel itself, as a batch system sends it; mpirun would

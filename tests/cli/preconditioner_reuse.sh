@@ -1,14 +1,16 @@
 #!/bin/sh
-# `Linear solver / Rebuild preconditioner = when slower` (the AMG
-# hierarchies and the Schur complement approximation kept over time steps)
-# on parameters/rcr-pipe.prm, 60 steps:
-# - its outlet histories equal those of the default rebuild at every step
-#   within 1e-6 relative (both solve every step to the Newton tolerance
-#   1e-4; only the preconditioner differs, and with it the iterates);
-# - a run with a checkpoint every 20 steps, killed after checkpoint-40
-#   appeared and resumed, equals the uninterrupted run within 1e-10: every
-#   checkpoint makes the next step build a new preconditioner, as the
-#   resumed run does, so the two take the same steps.
+# `Linear solver / Rebuild preconditioner = when slower` (the default: the
+# AMG hierarchies and the Schur complement approximation kept over time
+# steps) on parameters/rcr-pipe.prm, 60 steps:
+# - its outlet histories equal those of a rebuild at every step within
+#   1e-6 relative (both solve every step to the Newton tolerance 1e-4; only
+#   the preconditioner differs, and with it the iterates);
+# - a run sent SIGTERM in the middle (a checkpoint of whatever step it is
+#   at, usually with a preconditioner built some steps before) and resumed
+#   writes the same outlets.csv, byte for byte, as the uninterrupted run:
+#   the checkpoint holds what that preconditioner was built from, and the
+#   resumed run builds the same one (without that, measured: 1.4e-10
+#   relative four steps after the resume).
 # usage: preconditioner_reuse.sh KESSEL
 set -u
 kessel=$1
@@ -16,15 +18,14 @@ source_dir=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cp "$source_dir/parameters/rcr-pipe.prm" "$source_dir/parameters/pipe_inflow.flow" "$dir/"
-. "$source_dir/tests/cli/wait_for.sh"
 cd "$dir" || exit 1
 results=rcr-pipe-results
 failures=0
-# prm NAME REBUILD: rcr-pipe.prm, 60 steps, a checkpoint every 20.
+# prm NAME REBUILD: rcr-pipe.prm, 60 steps.
 prm() {
   sed -e 's/set Number of time steps   = 300/set Number of time steps = 60/' \
       -e 's/    set Fields every = 25/    set Fields every = 0/' \
-      -e "s/^  subsection Mesh\$/  subsection Checkpoint\n    set Steps between checkpoints = 20\n  end\n\n  subsection Linear solver\n    set Rebuild preconditioner = $2\n  end\n\n  subsection Mesh/" \
+      -e "s/^  subsection Mesh\$/  subsection Linear solver\n    set Rebuild preconditioner = $2\n  end\n\n  subsection Mesh/" \
       rcr-pipe.prm > "$1"
   grep -q "Rebuild preconditioner = $2" "$1" || { echo "could not edit the prm"; exit 1; }
 }
@@ -44,14 +45,28 @@ rm -rf "$results"
 cp "$results/outlets.csv" reuse.csv
 compare "when slower against every step" every.csv 1e-6
 
+# SIGTERM once steps.csv has 25 rows (the header and 24 steps).
 rm -rf "$results"
 "$kessel" run reuse.prm > run.log 2>&1 &
 pid=$!
-wait_for "$results/checkpoint-40.bin" 120 run.log
-kill -KILL "$pid" 2> /dev/null
-wait "$pid" 2> /dev/null
+i=0
+while [ "$(cat "$results/steps.csv" 2> /dev/null | wc -l)" -lt 25 ] && [ $i -lt 6000 ]; do
+  sleep 0.02; i=$((i + 1))
+done
+kill -TERM "$pid"
+wait "$pid"
+status=$?
+if [ $status -ne 3 ]; then
+  echo "FAIL: SIGTERM: exit code $status, not 3"; tail -5 run.log; exit 1
+fi
+echo "ok: $(grep -o 'Interrupted by a signal at step [0-9]*' run.log)"
 "$kessel" run reuse.prm --resume > resume.log 2>&1 ||
   { echo "the resumed run failed:"; tail -20 resume.log; exit 1; }
-grep -o "Resuming from .*checkpoint-[0-9]*.bin" resume.log | sed 's|from .*/|from |'
-compare "killed after checkpoint-40, resumed" reuse.csv 1e-10
+if cmp -s reuse.csv "$results/outlets.csv"; then
+  echo "ok: interrupted, resumed: outlets.csv identical to the uninterrupted run's"
+else
+  echo "FAIL: interrupted, resumed: outlets.csv differs"
+  sh "$source_dir/tests/cli/compare_csv.sh" reuse.csv "$results/outlets.csv" 0
+  failures=$((failures + 1))
+fi
 exit $failures

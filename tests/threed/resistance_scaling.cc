@@ -11,7 +11,10 @@
 // even a preconditioner blind to it passes the second check: 8.8, 9.6, 9.9
 // iterations measured without the correction, against 7.8, 8.7, 9.0 with
 // it; with the outlet's term in the Schur complement as well and the
-// continuity rows scaled, 7.0 at every factor.)
+// continuity rows scaled, 7.0 at every factor.) The preconditioner is
+// built at every step here: the test measures how well one built for the
+// step's matrix handles the outlet term (kept over steps, the default, its
+// age adds iterations of its own: 7.6, 7.7, 7.9).
 
 #include "threed_test.h"
 
@@ -36,6 +39,8 @@ main(int argc, char **argv)
           << "  set Inflow positive into model = false\n end\n"
           << " subsection Nonlinear solver\n"
           << "  set Relative residual tolerance = 1e-6\n end\n"
+          << " subsection Linear solver\n"
+          << "  set Rebuild preconditioner = every step\n end\n"
           << "end\n";
       const auto    run = parse_run(prm.str());
       std::ofstream sink;

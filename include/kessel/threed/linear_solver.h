@@ -27,7 +27,7 @@ namespace kessel::threed
     /// slower_factor times the iterations per Newton iteration of the step it
     /// was built in, for at most reuse_limit steps (its set-up is a quarter
     /// of a step on small meshes, and the matrix changes little per step).
-    bool         when_slower   = false;
+    bool         when_slower   = true;
     unsigned int reuse_limit   = 10;
     double       slower_factor = 1.5;
 

@@ -13,6 +13,8 @@
 #include <kessel/threed/inflow.h>
 #include <kessel/threed/linear_solver.h>
 
+#include <boost/serialization/version.hpp>
+
 #include <memory>
 #include <ostream>
 #include <string>
@@ -184,12 +186,25 @@ namespace kessel::threed
       unsigned int                                output_count   = 0;
       std::vector<std::pair<double, std::string>> pvd_records;
       std::vector<double>                         values;
+      /// With `Rebuild preconditioner = when slower`: the system the kept
+      /// preconditioner was built from (old solution, old rate and iterate:
+      /// 12 values per vertex; empty if none), its step length (s) and
+      /// continuity scale, and its age (steps served, FGMRES per Newton
+      /// iteration of its first and of the last step, rebuild asked).
+      std::vector<double> preconditioner_origin;
+      double              origin_dt = 0., origin_scale = 1.;
+      unsigned int        age_steps      = 0;
+      double              age_built_rate = 0., age_last_rate = 0.;
+      bool                age_rebuild = true;
 
       template <class Archive>
       void
-      serialize(Archive &archive, const unsigned int)
+      serialize(Archive &archive, const unsigned int version)
       {
         archive &time &step &largest_inflow &output_count &pvd_records &values;
+        if (version > 0)
+          archive &preconditioner_origin &origin_dt &origin_scale &age_steps
+            &age_built_rate &age_last_rate &age_rebuild;
       }
     };
 
@@ -217,17 +232,6 @@ namespace kessel::threed
     dealii::TimerOutput &
     timer();
 
-    /// With `Rebuild preconditioner = when slower`: whether the next step
-    /// builds a new preconditioner (always true otherwise). A checkpoint
-    /// taken then is resumed exactly: the resumed run builds its own too.
-    bool
-    preconditioner_rebuild_due() const;
-
-    /// The next step builds a new preconditioner (after a checkpoint, so
-    /// that the run and its resumed copy agree).
-    void
-    rebuild_preconditioner();
-
   private:
     /// One attempt at a step of length @p dt (equal to the parameters'
     /// time step, which the assembly reads) from the committed state:
@@ -239,10 +243,29 @@ namespace kessel::threed
     assemble(bool with_matrix);
     void
     set_boundary_values(double t);
+    /// The generalised-alpha levels of the current iterate (u_t at n+1 in
+    /// @p rate_new, the ghosted states the assembly reads).
+    void
+    compute_levels(BlockVector &rate_new, double dt);
+
+    /// Preconditioner kept over steps (preconditioner_reuse.cc): whether the
+    /// next build is due, a build from the assembled (scaled) Jacobian with
+    /// the record of what it was built from, and the same build again from
+    /// such a record (a resumed run, so that it repeats the uninterrupted
+    /// one bit for bit).
+    bool
+    preconditioner_rebuild_due() const;
+    void
+    build_preconditioner(double continuity_scale, double dt);
+    void
+    rebuild_preconditioner_from_origin();
 
     struct Data;
     std::unique_ptr<Data> d;
   };
 } // namespace kessel::threed
+
+// Checkpoints of version 0 (before the preconditioner's origin) still read.
+BOOST_CLASS_VERSION(kessel::threed::NavierStokes::State, 1)
 
 #endif
