@@ -16,7 +16,8 @@
 #
 # Cases (CASES, default "pipe cylinder tree aorta"):
 #   pipe      data/svfsi-pipe-rcr's own mesh (2.4k nodes), RCR 121/1.5e-4/1212
-#   cylinder  the built-in cylinder R 1, L 30 at edge 0.145 (about 29k nodes)
+#   cylinder  the built-in cylinder R 1, L 30 at CYLINDER_EDGE (default
+#             0.145, about 29k nodes; 0.045: about 10^6 nodes)
 #   tree      pulmonary-like: the built-in tree, 8 outlets, RCR 2000 /
 #             1.333e-5 / 15000 each (tau = 0.2 s, T = 1 s), edge 0.15
 #   aorta     the SimVascular demo aorta remeshed at AORTA_EDGE (default
@@ -25,6 +26,10 @@
 # REBUILD="every step" runs Kessel with that Linear solver / Rebuild
 # preconditioner rule (the case converted by `kessel convert`); default:
 # solver.xml itself, with Kessel's default rule (when slower).
+#
+# NPS (default "1 2") lists the rank counts; KEEP=dir keeps each run's log
+# there (Kessel's ends with its timer: setup, assembly, preconditioner,
+# linear solve, output).
 #
 # Needs the peer binary svmultiphysics from the project's reference
 # collection (../shared/peers/bin beside the clone, or SVMP=path); without
@@ -42,6 +47,7 @@ fi
 steps=${STEPS:-10}
 tol=${TOL:-1e-4}
 cases=${CASES:-pipe cylinder tree aorta}
+nps=${NPS:-1 2}
 rebuild=${REBUILD:-}
 data=$source_dir/data
 work=$(mktemp -d)
@@ -147,7 +153,7 @@ prepare() { # CASE: mesh-complete/, inflow.flow, solver.xml in $work/CASE
       cp "$data/svfsi-pipe-rcr/lumen_inlet.flow" inflow.flow
       echo "lumen_outlet 121 1.5e-4 1212" | write_xml 0.005 lumen_inlet ;;
     cylinder)
-      builtin_mesh cylinder 0.145 "Radius = 1" "Length = 30"
+      builtin_mesh cylinder "${CYLINDER_EDGE:-0.145}" "Radius = 1" "Length = 30"
       cp "$data/svfsi-pipe-rcr/lumen_inlet.flow" inflow.flow
       echo "outlet 121 1.5e-4 1212" | write_xml 0.005 inlet ;;
     tree)
@@ -177,7 +183,7 @@ printf '%-9s %-6s %5s %8s %8s %8s %8s %9s %9s %6s\n' case code ranks nodes s/ste
 for c in $cases; do
   prepare "$c"
   nodes=$(grep -ao 'NumberOfPoints="[0-9]*"' mesh-complete/mesh-complete.mesh.vtu | head -1 | tr -dc 0-9)
-  for np in 1 2; do
+  for np in $nps; do
     svmp_time="" svmp_step=""
     if [ -n "$svmp" ]; then
       rm -rf "$np-procs"
@@ -185,6 +191,7 @@ for c in $cases; do
       /usr/bin/time -f "%M" -o mem.txt mpirun --bind-to none -np "$np" "$svmp" solver.xml > svmp.log 2>&1 ||
         { echo "svMultiPhysics failed on $c:"; tail -5 svmp.log; }
       end=$(date +%s.%N)
+      [ -n "${KEEP:-}" ] && mkdir -p "$KEEP" && cp svmp.log "$KEEP/$c-np$np-svmp.log"
       svmp_time=$(echo "$start $end $steps" | awk '{ printf "%.4f", ($2 - $1) / $3 }')
       svmp_step=$(awk '$1 == "NS" { split($2, k, "-"); t[k[1] + 0] = $3 }
         END { n = 0; for (i in t) if (i + 0 > n) n = i + 0; printf "%.4f", (t[n] - t[1]) / (n - 1) }' "$np-procs/histor.dat")
@@ -208,6 +215,7 @@ for c in $cases; do
     /usr/bin/time -f "%M" -o mem.txt mpirun --bind-to none -np "$np" "$kessel" run "$input" > kessel.log 2>&1 ||
       { echo "Kessel failed on $c:"; tail -5 kessel.log; }
     end=$(date +%s.%N)
+    [ -n "${KEEP:-}" ] && mkdir -p "$KEEP" && cp kessel.log "$KEEP/$c-np$np-kessel.log"
     kessel_time=$(echo "$start $end $steps" | awk '{ printf "%.4f", ($2 - $1) / $3 }')
     awk -v c="$c" -v np="$np" -v n="$nodes" -v run="$kessel_time" -v mem="$(tail -1 mem.txt)" -v ref="$svmp_step" -v steps="$steps" '
       /^ +[0-9]+ +[0-9.e-]+ +[0-9]+ +[0-9]+ / { newton += $3; lin += $4; if ($1 > 1) { wall += $NF; m++ } }

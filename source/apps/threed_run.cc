@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/timer.h>
+#include <deal.II/base/utilities.h>
 
 #include <kessel/apps/threed_checkpoint.h>
 #include <kessel/apps/threed_run.h>
@@ -23,6 +24,7 @@
 #include <fstream>
 #include <iomanip>
 #include <optional>
+#include <sstream>
 
 namespace kessel::apps
 {
@@ -688,6 +690,19 @@ namespace kessel::apps
     print << "Results in " << output_directory
           << " (outlets.csv, solution.pvd)\n";
     solver.timer().print_summary();
+    // The peak resident memory (VmHWM) of each rank: what sizing a larger
+    // run on the same machine needs.
+    dealii::Utilities::System::MemoryStats memory;
+    dealii::Utilities::System::get_memory_stats(memory);
+    const double       peak    = static_cast<double>(memory.VmHWM) / 1024.;
+    const double       largest = dealii::Utilities::MPI::max(peak, comm);
+    const double       total   = dealii::Utilities::MPI::sum(peak, comm);
+    std::ostringstream line;
+    line << "Memory: peak resident " << std::fixed << std::setprecision(0)
+         << largest << " MiB on the largest of "
+         << dealii::Utilities::MPI::n_mpi_processes(comm) << " rank(s), "
+         << total << " MiB in all\n";
+    print << line.str();
     return 0;
   }
 } // namespace kessel::apps

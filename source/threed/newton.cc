@@ -81,15 +81,7 @@ namespace kessel::threed
     // dyn against cm^3/s, and with large outlet pressures an unscaled
     // solve reduces the momentum residual alone and leaves continuity to
     // extra Newton iterations). The solution is unchanged.
-    double     continuity_scale = 1.;
-    const auto scale_continuity = [&](const bool with_matrix) {
-      d->rhs.block(1) *= continuity_scale;
-      if (with_matrix)
-        {
-          d->jacobian.block(1, 0) *= continuity_scale;
-          d->jacobian.block(1, 1) *= continuity_scale;
-        }
-    };
+    double continuity_scale = 1.;
     for (unsigned int it = 0;; ++it)
       {
         compute_levels(rate_new, dt);
@@ -158,7 +150,7 @@ namespace kessel::threed
             fresh_tangent    = true;
             assembled_matrix = true;
           }
-        scale_continuity(assembled_matrix);
+        scale_continuity_rows(continuity_scale, assembled_matrix);
         previous_relative_residual = report.relative_residual;
 
         {

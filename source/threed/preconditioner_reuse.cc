@@ -24,7 +24,8 @@ namespace kessel::threed
 
   void
   NavierStokes::build_preconditioner(const double continuity_scale,
-                                     const double dt)
+                                     const double dt,
+                                     const bool   record_origin)
   {
     d->preconditioner.initialize(d->jacobian,
                                  d->velocity_modes,
@@ -33,7 +34,7 @@ namespace kessel::threed
     age.steps            = 0;
     age.continuity_scale = continuity_scale;
     age.rebuild          = false;
-    if (!d->parameters.linear.when_slower)
+    if (!d->parameters.linear.when_slower || !record_origin)
       return;
     // What the Jacobian was assembled from: three vectors, so that a
     // checkpoint can carry it.
@@ -64,12 +65,25 @@ namespace kessel::threed
     BlockVector rate_new(d->old_rate);
     compute_levels(rate_new, origin->dt);
     assemble(true);
-    d->jacobian.block(1, 0) *= origin->continuity_scale;
-    d->jacobian.block(1, 1) *= origin->continuity_scale;
+    scale_continuity_rows(origin->continuity_scale, true);
     d->parameters.time_step = time_step;
     const auto age          = d->committed_age;
-    build_preconditioner(origin->continuity_scale, origin->dt);
+    build_preconditioner(origin->continuity_scale, origin->dt, false);
     d->preconditioner_age = d->committed_age = age;
     d->origin                                = origin;
+  }
+
+
+
+  void
+  NavierStokes::scale_continuity_rows(const double scale,
+                                      const bool   with_matrix)
+  {
+    d->rhs.block(1) *= scale;
+    if (with_matrix)
+      {
+        d->jacobian.block(1, 0) *= scale;
+        d->jacobian.block(1, 1) *= scale;
+      }
   }
 } // namespace kessel::threed

@@ -250,15 +250,23 @@ namespace kessel::threed
 
     /// Preconditioner kept over steps (preconditioner_reuse.cc): whether the
     /// next build is due, a build from the assembled (scaled) Jacobian with
-    /// the record of what it was built from, and the same build again from
+    /// the record of what it was built from (unless @p record_origin is
+    /// false: the caller has that record), and the same build again from
     /// such a record (a resumed run, so that it repeats the uninterrupted
     /// one bit for bit).
     bool
     preconditioner_rebuild_due() const;
     void
-    build_preconditioner(double continuity_scale, double dt);
+    build_preconditioner(double continuity_scale,
+                         double dt,
+                         bool   record_origin = true);
     void
     rebuild_preconditioner_from_origin();
+    /// The continuity rows of the residual (and of the Jacobian if
+    /// @p with_matrix) multiplied by @p scale: one place for the scaling
+    /// that the Newton step and the rebuild from a record must share.
+    void
+    scale_continuity_rows(double scale, bool with_matrix);
 
     struct Data;
     std::unique_ptr<Data> d;
