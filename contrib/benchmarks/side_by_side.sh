@@ -17,7 +17,7 @@
 # Cases (CASES, default "pipe cylinder tree aorta"):
 #   pipe      data/svfsi-pipe-rcr's own mesh (2.4k nodes), RCR 121/1.5e-4/1212
 #   cylinder  the built-in cylinder R 1, L 30 at CYLINDER_EDGE (default
-#             0.145, about 29k nodes; 0.045: about 10^6 nodes)
+#             0.145, about 29k nodes; 0.041: about 1.04 million)
 #   tree      pulmonary-like: the built-in tree, 8 outlets, RCR 2000 /
 #             1.333e-5 / 15000 each (tau = 0.2 s, T = 1 s), edge 0.15
 #   aorta     the SimVascular demo aorta remeshed at AORTA_EDGE (default
