@@ -2,7 +2,9 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
+#include <kessel/apps/periodic_watch.h>
 #include <kessel/apps/threed_checkpoint.h>
+#include <kessel/apps/threed_history.h>
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/checkpoint_file.h>
@@ -11,10 +13,8 @@
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
 #include <kessel/coupling/linear_outlet.h>
-#include <kessel/initial/outlet_shooting.h>
 #include <kessel/network/vessel_network.h>
-#include <kessel/periodicity/monitor.h>
-#include <kessel/periodicity/report.h>
+#include <kessel/periodicity/outlet_model.h>
 
 #include <nlohmann/json.hpp>
 
@@ -53,68 +53,6 @@ namespace kessel::apps
       const auto rcr = c.rcr();
       return std::make_shared<coupling::RCROutlet>(rcr,
                                                    rcr.distal_pressure_at(0.));
-    }
-
-    /// The states of @p outlets (an RCR's capacitor pressure, every state
-    /// of a linear network), stacked: what the surrogate-Newton step acts
-    /// on.
-    std::vector<double>
-    outlet_state_vector(const std::vector<coupling::OutletModel *> &outlets)
-    {
-      std::vector<double> x;
-      for (const auto *o : outlets)
-        if (const auto *rcr = dynamic_cast<const coupling::RCROutlet *>(o))
-          x.push_back(rcr->capacitor_pressure());
-        else if (const auto *network =
-                   dynamic_cast<const coupling::LinearNetworkOutlet *>(o))
-          x.insert(x.end(), network->state().begin(), network->state().end());
-      return x;
-    }
-
-    /// Sets @p outlet's states from @p x, from index @p i on (advanced past
-    /// them); returns that first index and the change of the outlet
-    /// pressure at a fixed flow (c.dx).
-    std::pair<std::size_t, double>
-    set_outlet_state(coupling::OutletModel     &outlet,
-                     const std::vector<double> &x,
-                     std::size_t               &i)
-    {
-      const std::size_t first = i;
-      if (auto *rcr = dynamic_cast<coupling::RCROutlet *>(&outlet))
-        {
-          const double jump = x[i] - rcr->capacitor_pressure();
-          rcr->set_capacitor_pressure(x[i++]);
-          return {first, jump};
-        }
-      auto &network = dynamic_cast<coupling::LinearNetworkOutlet &>(outlet);
-      dealii::Vector<double> state(network.state().size());
-      double                 jump = 0.;
-      for (unsigned int j = 0; j < state.size(); ++j)
-        {
-          state[j] = x[i++];
-          jump += network.system.c[j] * (state[j] - network.state()[j]);
-        }
-      network.set_state(state);
-      return {first, jump};
-    }
-
-    /// Entries [first, last) of a history row, after its time if first > 0
-    /// (outlets.csv: time, then Q and p per cap; outlet_states.csv: time,
-    /// then the outlet models' states).
-    void
-    write_row(std::ofstream             &out,
-              const std::vector<double> &row,
-              const std::size_t          first = 0,
-              std::size_t                last  = 0)
-    {
-      if (!out.is_open())
-        return;
-      last = last == 0 ? row.size() : std::min(last, row.size());
-      if (first > 0)
-        out << row[0] << ',';
-      for (std::size_t j = first; j < last; ++j)
-        out << (j > first ? "," : "") << row[j];
-      out << std::endl;
     }
   } // namespace
 
@@ -235,108 +173,29 @@ namespace kessel::apps
     const auto simulation = make_simulation(comm, print);
     auto      &solver     = *simulation->solver;
 
-    // Running until periodic: a periodicity monitor on the RCR caps,
-    // consulted after every cycle (on every rank, so that all stop alike);
-    // checked before anything is written.
-    std::optional<periodicity::Monitor>    monitor;
-    std::optional<initial::OutletShooting> shooting;
-    // The outlets the surrogate-Newton step acts on, and their states.
-    std::vector<coupling::OutletModel *> shot;
-    std::vector<unsigned int>            monitored;
-    unsigned int steps_per_cycle = 0, total_steps = n_steps;
+    // Running until periodic: the watch on the outlets (checked before
+    // anything is written).
+    std::map<std::string, coupling::OutletModel *> models;
+    for (const auto &[id, model] : simulation->outlets)
+      models[simulation->mesh.serial.faces.at(id).name] = model.get();
+    std::optional<PeriodicWatch> watch;
+    unsigned int                 total_steps = n_steps;
     if (until_periodic)
       {
         AssertThrow(!inflow_file.empty(),
                     dealii::ExcMessage("Navier-Stokes: Run until periodic "
                                        "needs a periodic inflow File."));
-        const double period = inflow_table.period();
-        const double ratio  = period / flow.time_step;
-        steps_per_cycle     = static_cast<unsigned int>(std::round(ratio));
-        AssertThrow(steps_per_cycle > 0 &&
-                      std::abs(ratio - steps_per_cycle) < 1e-6 * ratio,
-                    dealii::ExcMessage(
-                      "Navier-Stokes: Run until periodic needs a whole "
-                      "number of time steps per cycle; the period " +
-                      std::to_string(period) + " s is " +
-                      std::to_string(ratio) + " time steps."));
-        std::vector<periodicity::Monitor::Outlet> outlets;
-        for (unsigned int k = 0; k < solver.cap_names().size(); ++k)
-          {
-            const auto c = outlet_conditions.find(solver.cap_names()[k]);
-            if (c != outlet_conditions.end() && c->second.type == "RCR")
-              {
-                outlets.push_back({c->first, c->second.rcr()});
-                monitored.push_back(k);
-              }
-            else if (c != outlet_conditions.end() && c->second.type == "LPN")
-              {
-                // The network the run steps (read once, with the outlets).
-                const coupling::LinearNetworkOutlet *network = nullptr;
-                for (const auto &[id, model] : simulation->outlets)
-                  if (simulation->mesh.serial.faces.at(id).name == c->first)
-                    network =
-                      dynamic_cast<const coupling::LinearNetworkOutlet *>(
-                        model.get());
-                AssertThrow(network != nullptr, dealii::ExcInternalError());
-                outlets.push_back(
-                  {c->first,
-                   periodicity::OutletModel::make_network(network->system,
-                                                          period)});
-                monitored.push_back(k);
-              }
-            else if (c != outlet_conditions.end() &&
-                     c->second.type == "CORONARY")
-              {
-                outlets.push_back({c->first,
-                                   periodicity::OutletModel::make_coronary(
-                                     c->second.coronary())});
-                monitored.push_back(k);
-              }
-          }
-        monitor.emplace(outlets, period, periodicity_tolerance);
-        total_steps = maximum_cycles * steps_per_cycle;
-        std::vector<lumped::LinearOutlet> networks;
-        for (const auto &o : outlets)
-          networks.push_back(o.model.linear_system());
-        const bool star = !outlets.empty() &&
-                          std::all_of(networks.begin(),
-                                      networks.end(),
-                                      [](const auto &l) { return l.d > 0.; });
-        if (star)
-          {
-            // The whole outlet system's slowest mode: the star network of
-            // the watched outlets (doc/initial.md).
-            const auto taus =
-              initial::OutletShooting(networks, period).time_constants();
-            const double tau = taus.empty() ? 0. : taus.front();
-            if (tau > 0.)
-              print << "Outlet system (star network of the watched outlets): "
-                       "slowest time constant "
-                    << std::setprecision(4) << tau << " s (tau/T "
-                    << std::setprecision(3) << tau / period
-                    << "); from rest about "
-                    << std::ceil(-tau / period *
-                                 std::log(periodicity_tolerance))
-                    << " cycles to the tolerance\n"
-                    << std::defaultfloat;
-          }
-        if (outlet_acceleration == "surrogate-newton" && !outlets.empty())
-          {
-            if (star)
-              {
-                shooting.emplace(networks, period);
-                for (const unsigned int k : monitored)
-                  for (const auto &[id, model] : simulation->outlets)
-                    if (simulation->mesh.serial.faces.at(id).name ==
-                        solver.cap_names()[k])
-                      shot.push_back(model.get());
-              }
-            else
-              print << "Warning: the surrogate-Newton outlet step needs a "
-                       "series resistance (Rp, Ra1) > 0 at every watched "
-                       "outlet; it is not applied\n";
-          }
+        PeriodicWatch::Settings settings;
+        settings.period         = inflow_table.period();
+        settings.time_step      = flow.time_step;
+        settings.tolerance      = periodicity_tolerance;
+        settings.maximum_cycles = maximum_cycles;
+        settings.acceleration   = outlet_acceleration;
+        watch.emplace(
+          settings, solver.cap_names(), outlet_conditions, models, print);
+        total_steps = maximum_cycles * watch->steps_per_cycle();
       }
+    const unsigned int steps_per_cycle = watch ? watch->steps_per_cycle() : 0;
 
     dealii::Timer stage;
     // A resumed run takes its state from the newest checkpoint; otherwise
@@ -344,11 +203,11 @@ namespace kessel::apps
     std::optional<ThreeDCheckpoint> resumed;
     if (resume)
       resumed = load_checkpoint(*simulation, print);
-    const auto          pc0 = resumed ? std::map<std::string, double>() :
-                                        apply_initial_condition(*simulation, print);
-    std::vector<double> cycle_start = outlet_state_vector(shot);
-    if (resumed && resumed->cycle_start.size() == cycle_start.size())
-      cycle_start = resumed->cycle_start;
+    const auto pc0 = resumed ? std::map<std::string, double>() :
+                               apply_initial_condition(*simulation, print);
+    if (watch)
+      watch->start_cycle(resumed ? resumed->cycle_start :
+                                   std::vector<double>());
     const double initial_seconds = stage.wall_time();
     stage.restart();
     if (root)
@@ -375,108 +234,40 @@ namespace kessel::apps
                                       unit_note);
       }
     MPI_Barrier(comm);
-    std::ofstream history;
-    if (root)
-      {
-        history.open(output_directory + "/outlets.csv");
-        AssertThrow(history,
-                    dealii::ExcMessage("Cannot write " + output_directory +
-                                       "/outlets.csv"));
-        history << "time";
-        for (const auto &name : solver.cap_names())
-          history << ",Q_" << name << ",p_" << name;
-        history << '\n' << std::setprecision(12);
-      }
     // outlet_states.csv: the outlet models' internal states (capacitor
-    // pressures) after every step, for outlets that have any; their values
-    // follow Q and p in each history row.
-    std::vector<std::pair<std::string, const coupling::OutletModel *>>
-      state_models;
+    // pressures), for outlets that have any.
+    ThreeDHistory::StateModels state_models;
     for (const auto &name : solver.cap_names())
-      for (const auto &[id, model] : simulation->outlets)
-        if (simulation->mesh.serial.faces.at(id).name == name &&
-            !model->states().empty())
-          state_models.emplace_back(name, model.get());
-    const std::size_t n_columns = 1 + 2 * solver.cap_names().size();
-    std::ofstream     states_file;
-    if (root && !state_models.empty())
-      {
-        states_file.open(output_directory + "/outlet_states.csv");
-        states_file << "time";
-        for (const auto &[name, model] : state_models)
-          for (const auto &[state, value] : model->states())
-            states_file << ',' << state << '_' << name;
-        states_file << '\n' << std::setprecision(12);
-      }
+      if (const auto m = models.find(name);
+          m != models.end() && !m->second->states().empty())
+        state_models.emplace_back(name, m->second);
+    ThreeDHistory history(root,
+                          output_directory,
+                          solver.cap_names(),
+                          state_models);
     std::ofstream steps; // steps.csv: every step, its substeps and retries
     if (root)
       steps = open_step_log(output_directory + "/steps.csv",
                             resumed ? resumed->solver.step : 0);
-    std::vector<std::vector<double>> rows;    // the history, for the last cycle
-    std::vector<std::vector<double>> written; // every row of outlets.csv
     // jump: cap pressure shifts after an outlet-state step (see below).
     const auto record = [&](const std::vector<double> &jump = {}) {
-      const auto q = solver.cap_flows();
-      auto       p = solver.cap_pressures();
+      auto p = solver.cap_pressures();
       for (unsigned int k = 0; k < jump.size(); ++k)
         p[k] += jump[k];
-      if (monitor)
-        {
-          std::vector<double> flows, pressures;
-          for (const unsigned int k : monitored)
-            {
-              flows.push_back(q[k]);
-              pressures.push_back(p[k]);
-            }
-          monitor->add_sample(solver.time(), flows, pressures);
-        }
-      if (!root)
-        return;
-      std::vector<double> row = {solver.time()};
-      for (unsigned int k = 0; k < q.size(); ++k)
-        {
-          row.push_back(q[k]);
-          row.push_back(p[k]);
-        }
-      for (const auto &[name, model] : state_models)
-        for (const auto &[state, value] : model->states())
-          row.push_back(value);
-      write_row(history, row, 0, n_columns);
-      write_row(states_file, row, n_columns);
-      written.push_back(row);
-      if (!monitor)
-        return;
-      if (!jump.empty())
-        rows.pop_back(); // one row per time: the state after the jump
-      rows.push_back(row);
+      const auto row = history.make_row(solver.time(), solver.cap_flows(), p);
+      history.write(row);
+      if (watch)
+        watch->add_row(row);
     };
     if (resumed)
-      {
-        // The history up to the checkpoint, as the interrupted run wrote it
-        // (rows it wrote after the checkpoint are written again below).
-        for (const auto &row : resumed->history)
-          {
-            if (monitor)
-              {
-                std::vector<double> flows, pressures;
-                for (const unsigned int k : monitored)
-                  {
-                    flows.push_back(row[1 + 2 * k]);
-                    pressures.push_back(row[2 + 2 * k]);
-                  }
-                monitor->add_sample(row[0], flows, pressures);
-                if (!rows.empty() && rows.back()[0] == row[0])
-                  rows.pop_back();
-                rows.push_back(row);
-              }
-            if (root)
-              {
-                write_row(history, row, 0, n_columns);
-                write_row(states_file, row, n_columns);
-              }
-          }
-        written = resumed->history;
-      }
+      // The history up to the checkpoint, as the interrupted run wrote it
+      // (rows it wrote after the checkpoint are written again below).
+      for (const auto &row : resumed->history)
+        {
+          history.write(row);
+          if (watch)
+            watch->add_row(row);
+        }
     else
       record();
     // Checkpoints by wall time as well, decided on rank 0 for all ranks.
@@ -490,10 +281,11 @@ namespace kessel::apps
       since_checkpoint.restart();
       dealii::Timer    writing;
       ThreeDCheckpoint c;
-      c.solver      = solver.save_state();
-      c.history     = written;
-      c.cycle_start = cycle_start;
-      c.n_ranks     = dealii::Utilities::MPI::n_mpi_processes(comm);
+      c.solver  = solver.save_state();
+      c.history = history.rows();
+      if (watch)
+        c.cycle_start = watch->cycle_start();
+      c.n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
       for (const auto &[id, model] : simulation->outlets)
         {
           std::ostringstream state;
@@ -522,7 +314,7 @@ namespace kessel::apps
 
     // Until periodic, each line says where in the run it is: cycle k of at
     // most N, step j of the cycle's M.
-    if (monitor)
+    if (watch)
       print << "Running until periodic: at most " << maximum_cycles
             << " cycles of " << steps_per_cycle << " steps, tolerance "
             << periodicity_tolerance * 100. << " %\n"
@@ -561,7 +353,7 @@ namespace kessel::apps
                 "continues from there."));
           }
         record();
-        if (monitor)
+        if (watch)
           print << std::setw(5) << (r.step - 1) / steps_per_cycle + 1
                 << std::setw(6) << (r.step - 1) % steps_per_cycle + 1 << '/'
                 << std::left << std::setw(4) << steps_per_cycle << std::right;
@@ -572,42 +364,23 @@ namespace kessel::apps
               << r.continuity_residual << std::setw(14)
               << r.relative_mass_balance << std::defaultfloat
               << std::setprecision(3) << std::setw(10) << r.wall_time << '\n';
-        if (monitor && r.step % steps_per_cycle == 0)
+        if (watch && r.step % steps_per_cycle == 0)
           {
-            periodic      = monitor->cycle_completed();
-            const auto &a = monitor->analysis();
-            print << periodicity::cycle_progress(a,
-                                                 r.step / steps_per_cycle,
-                                                 maximum_cycles,
-                                                 stage.wall_time(),
-                                                 r.step / steps_per_cycle -
-                                                   first_cycle)
-                  << '\n';
-            periodicity::print_periodicity_report(a, print);
-            if (shooting && !periodic && n + 1 < total_steps)
+            periodic =
+              watch->cycle_completed(r.step / steps_per_cycle,
+                                     r.step / steps_per_cycle - first_cycle,
+                                     stage.wall_time(),
+                                     print);
+            if (!periodic && n + 1 < total_steps)
               {
-                // One surrogate-Newton step on the outlet states.
-                const std::vector<double> end = outlet_state_vector(shot);
-                cycle_start = shooting->step(cycle_start, end);
-                print << "Outlet state acceleration: outlet states";
-                std::vector<double> jump(solver.cap_names().size(), 0.);
-                std::size_t         i = 0;
-                for (unsigned int k = 0; k < shot.size(); ++k)
-                  {
-                    // The cap pressure moves with the output's states.
-                    const auto state =
-                      set_outlet_state(*shot[k], cycle_start, i);
-                    jump[monitored[k]] = state.second;
-                    for (std::size_t j = state.first; j < i; ++j)
-                      print << ' ' << std::setprecision(6) << end[j] << " -> "
-                            << cycle_start[j];
-                  }
-                print << " dyn/cm^2\n" << std::defaultfloat;
-                // The next cycle starts from the state after the jump; its
-                // cap pressures estimated as shifted by the capacitors'
-                // jump (the flows follow within the first step). Recorded
-                // as a second sample at this time.
-                record(jump);
+                // One surrogate-Newton step on the outlet states. The next
+                // cycle starts from the state after the jump; its cap
+                // pressures estimated as shifted by the states' jump (the
+                // flows follow within the first step). Recorded as a second
+                // sample at this time.
+                const auto jump = watch->accelerate(print);
+                if (!jump.empty())
+                  record(jump);
               }
           }
         if ((output_every > 0 && r.step % output_every == 0) ||
@@ -615,7 +388,7 @@ namespace kessel::apps
           solver.write_fields(output_directory);
         interrupted = interrupt.requested(comm);
         if ((checkpoint_every > 0 && r.step % checkpoint_every == 0) ||
-            (monitor && r.step % steps_per_cycle == 0 && !periodic) ||
+            (watch && r.step % steps_per_cycle == 0 && !periodic) ||
             interrupted || (checkpoint_due() && n + 1 < total_steps))
           checkpoint();
         if (interrupted)
@@ -627,33 +400,12 @@ namespace kessel::apps
             return 3;
           }
       }
-    if (monitor && root)
-      {
-        base::AtomicFile table(output_directory + "/periodicity.csv");
-        periodicity::write_periodicity_csv(monitor->analysis(), table.stream());
-        table.commit();
-        // The last complete cycle (both ends) as the periodic result.
-        base::AtomicFile cycle(output_directory + "/periodic_cycle.csv");
-        cycle.stream() << "time";
-        for (const auto &name : solver.cap_names())
-          cycle.stream() << ",Q_" << name << ",p_" << name;
-        cycle.stream() << '\n' << std::setprecision(12);
-        const std::size_t last = (rows.size() - 1) / steps_per_cycle;
-        for (std::size_t i = (last - 1) * steps_per_cycle; i < rows.size(); ++i)
-          {
-            for (std::size_t j = 0; j < n_columns; ++j)
-              cycle.stream() << (j > 0 ? "," : "") << rows[i][j];
-            cycle.stream() << '\n';
-          }
-        cycle.commit();
-        if (periodic)
-          print << "Periodic after " << (rows.size() - 1) / steps_per_cycle
-                << " cardiac cycles: the last one is in periodic_cycle.csv\n";
-        else
-          print << "Not periodic after the maximum of " << maximum_cycles
-                << " cardiac cycles (the last one is in "
-                   "periodic_cycle.csv)\n";
-      }
+    if (watch && root)
+      watch->write_results(output_directory,
+                           solver.cap_names(),
+                           history.n_columns(),
+                           periodic,
+                           print);
     if (statistics)
       {
         *statistics                 = Statistics();
@@ -662,9 +414,9 @@ namespace kessel::apps
         statistics->solve_seconds   = stage.wall_time();
         statistics->steps           = solver.step();
         statistics->periodic        = periodic;
-        if (monitor)
+        if (watch)
           {
-            const auto &a      = monitor->analysis();
+            const auto &a      = watch->analysis();
             statistics->cycles = a.n_cycles;
             for (const auto &o : a.outlets)
               statistics->outlets.push_back(o.name);
