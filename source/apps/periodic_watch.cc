@@ -166,9 +166,6 @@ namespace kessel::apps
         pressures.push_back(row[2 + 2 * k]);
       }
     monitor->add_sample(row[0], flows, pressures);
-    if (!rows.empty() && rows.back()[0] == row[0])
-      rows.pop_back(); // one row per time: the state after a jump
-    rows.push_back(row);
   }
 
 
@@ -215,26 +212,31 @@ namespace kessel::apps
 
 
   void
-  PeriodicWatch::write_results(const std::string              &directory,
-                               const std::vector<std::string> &caps,
-                               const std::size_t               n_columns,
-                               const bool                      periodic,
-                               std::ostream                   &log) const
+  PeriodicWatch::write_results(const std::string   &directory,
+                               const ThreeDHistory &history,
+                               const bool           periodic,
+                               std::ostream        &log) const
   {
     base::AtomicFile table(directory + "/periodicity.csv");
     periodicity::write_periodicity_csv(monitor->analysis(), table.stream());
     table.commit();
     // The last complete cycle (both ends) as the periodic result.
     base::AtomicFile cycle(directory + "/periodic_cycle.csv");
-    cycle.stream() << "time";
-    for (const auto &name : caps)
-      cycle.stream() << ",Q_" << name << ",p_" << name;
-    cycle.stream() << '\n' << std::setprecision(12);
-    const std::size_t cycles = (rows.size() - 1) / steps;
+    history.write_header(cycle.stream());
+    // One row per time: the state after a jump.
+    std::vector<const std::vector<double> *> rows;
+    for (const auto &row : history.rows())
+      {
+        if (!rows.empty() && (*rows.back())[0] == row[0])
+          rows.pop_back();
+        rows.push_back(&row);
+      }
+    const std::size_t n_columns = history.n_columns();
+    const std::size_t cycles    = (rows.size() - 1) / steps;
     for (std::size_t i = (cycles - 1) * steps; i < rows.size(); ++i)
       {
         for (std::size_t j = 0; j < n_columns; ++j)
-          cycle.stream() << (j > 0 ? "," : "") << rows[i][j];
+          cycle.stream() << (j > 0 ? "," : "") << (*rows[i])[j];
         cycle.stream() << '\n';
       }
     cycle.commit();

@@ -11,7 +11,8 @@ namespace kessel::apps
                                const std::string              &directory,
                                const std::vector<std::string> &caps,
                                StateModels                     models)
-    : state_models(std::move(models))
+    : caps(caps)
+    , state_models(std::move(models))
     , columns(1 + 2 * caps.size())
   {
     if (!root)
@@ -20,10 +21,7 @@ namespace kessel::apps
     AssertThrow(history,
                 dealii::ExcMessage("Cannot write " + directory +
                                    "/outlets.csv"));
-    history << "time";
-    for (const auto &name : caps)
-      history << ",Q_" << name << ",p_" << name;
-    history << '\n' << std::setprecision(12);
+    write_header(history);
     if (state_models.empty())
       return;
     states.open(directory + "/outlet_states.csv");
@@ -32,6 +30,17 @@ namespace kessel::apps
       for (const auto &[state, value] : model->states())
         states << ',' << state << '_' << name;
     states << '\n' << std::setprecision(12);
+  }
+
+
+
+  void
+  ThreeDHistory::write_header(std::ostream &out) const
+  {
+    out << "time";
+    for (const auto &name : caps)
+      out << ",Q_" << name << ",p_" << name;
+    out << '\n' << std::setprecision(12);
   }
 
 

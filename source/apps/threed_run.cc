@@ -401,11 +401,7 @@ namespace kessel::apps
           }
       }
     if (watch && root)
-      watch->write_results(output_directory,
-                           solver.cap_names(),
-                           history.n_columns(),
-                           periodic,
-                           print);
+      watch->write_results(output_directory, history, periodic, print);
     if (statistics)
       {
         *statistics                 = Statistics();

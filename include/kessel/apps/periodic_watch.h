@@ -1,6 +1,7 @@
 #ifndef KESSEL_APPS_PERIODIC_WATCH_H
 #define KESSEL_APPS_PERIODIC_WATCH_H
 
+#include <kessel/apps/threed_history.h>
 #include <kessel/coupling/outlet_model.h>
 #include <kessel/initial/outlet_shooting.h>
 #include <kessel/network/vessel_network.h>
@@ -69,8 +70,7 @@ namespace kessel::apps
     }
 
     /// One history row (time, Q and p per cap, ...): a sample for the
-    /// monitor, and the row kept for the last cycle (a second row at the
-    /// same time, after a jump of the outlet states, replaces the first).
+    /// monitor.
     void
     add_row(const std::vector<double> &row);
 
@@ -97,15 +97,15 @@ namespace kessel::apps
       return monitor->analysis();
     }
 
-    /// periodicity.csv and periodic_cycle.csv (the last complete cycle,
-    /// both ends) in @p directory, with the @p n_columns first columns of
-    /// the rows; says on @p log whether the run became periodic. Rank 0.
+    /// periodicity.csv and periodic_cycle.csv (the last complete cycle of
+    /// @p history, both ends, one row per time: where an outlet-state jump
+    /// left two rows at one time, the second) in @p directory; says on
+    /// @p log whether the run became periodic. Rank 0.
     void
-    write_results(const std::string              &directory,
-                  const std::vector<std::string> &caps,
-                  std::size_t                     n_columns,
-                  bool                            periodic,
-                  std::ostream                   &log) const;
+    write_results(const std::string   &directory,
+                  const ThreeDHistory &history,
+                  bool                 periodic,
+                  std::ostream        &log) const;
 
   private:
     /// The watched outlets' states, stacked.
@@ -120,7 +120,6 @@ namespace kessel::apps
     std::optional<initial::OutletShooting> shooting;
     std::vector<coupling::OutletModel *>   shot; // per watched outlet
     std::vector<double>                    start;
-    std::vector<std::vector<double>>       rows;
   };
 } // namespace kessel::apps
 

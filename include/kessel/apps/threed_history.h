@@ -4,6 +4,7 @@
 #include <kessel/coupling/outlet_model.h>
 
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +60,10 @@ namespace kessel::apps
       return columns;
     }
 
+    /// The header line of outlets.csv (and of any table in its layout).
+    void
+    write_header(std::ostream &out) const;
+
   private:
     void
     write_row(std::ofstream             &out,
@@ -66,6 +71,7 @@ namespace kessel::apps
               std::size_t                first,
               std::size_t                last) const;
 
+    const std::vector<std::string>   caps;
     const StateModels                state_models;
     const std::size_t                columns;
     std::ofstream                    history, states;
