@@ -3,6 +3,7 @@
 #include <kessel/apps/periodic_watch.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/coupling/linear_outlet.h>
+#include <kessel/initial/star_network.h>
 #include <kessel/periodicity/report.h>
 
 #include <algorithm>
@@ -92,7 +93,6 @@ namespace kessel::apps
       }
     monitor.emplace(outlets, period, settings.tolerance);
 
-    std::vector<lumped::LinearOutlet> networks;
     for (const auto &o : outlets)
       networks.push_back(o.model.linear_system());
     const bool star =
@@ -166,6 +166,12 @@ namespace kessel::apps
         pressures.push_back(row[2 + 2 * k]);
       }
     monitor->add_sample(row[0], flows, pressures);
+    if (!cycle.empty() && cycle.back().first == row[0])
+      cycle.back().second = flows;
+    else
+      cycle.emplace_back(row[0], flows);
+    if (cycle.size() > steps + 1)
+      cycle.erase(cycle.begin());
   }
 
 
@@ -192,8 +198,40 @@ namespace kessel::apps
   {
     if (!shooting)
       return {};
-    const std::vector<double> end = outlet_states();
-    start                         = shooting->step(start, end);
+    const std::vector<double> end   = outlet_states();
+    bool                      whole = cycle.size() == steps + 1;
+    for (std::size_t i = 1; whole && i < cycle.size(); ++i)
+      whole = std::abs(cycle[i].first - cycle[i - 1].first -
+                       settings.time_step) < 1e-6 * settings.time_step;
+    if (whole)
+      {
+        // The star network with the 3D branches fitted to this cycle's cap
+        // flows, stepped like the run.
+        const initial::StarNetwork       star(networks,
+                                        cycle.front().first,
+                                        settings.time_step,
+                                        steps);
+        std::vector<std::vector<double>> flows;
+        for (const auto &sample : cycle)
+          flows.push_back(sample.second);
+        const auto fit = star.fit(start, flows);
+        log << "Outlet state acceleration: star network fitted to the "
+               "cycle's cap flows (RMS misfit "
+            << std::setprecision(3) << 100. * fit.misfit_before << " % -> "
+            << 100. * fit.misfit_after
+            << " %); branch R (dyn s/cm^5), L (g/cm^4), dP (dyn/cm^2):";
+        for (unsigned int k = 0; k < fit.branches.resistance.size(); ++k)
+          log << ' ' << std::setprecision(4) << fit.branches.resistance[k]
+              << '/' << fit.branches.inertance[k] << '/'
+              << fit.branches.pressure_drop[k];
+        log << '\n' << std::defaultfloat;
+        start = initial::OutletShooting(star.cycle_map(fit.branches))
+                  .step(start, end);
+      }
+    else
+      start = shooting->step(start, end);
+    cycle.erase(cycle.begin(),
+                cycle.end() - std::min<std::size_t>(1, cycle.size()));
     log << "Outlet state acceleration: outlet states";
     std::vector<double> jump(n_caps, 0.);
     std::size_t         i = 0;

@@ -53,7 +53,8 @@ namespace kessel::apps
                       "step on every watched outlet's states (RCR capacitor "
                       "pressures, coronary and LPN states; dyn/cm^2) with "
                       "the cycle map of the outlets' star network as the "
-                      "Jacobian (doc/initial.md), or none.");
+                      "Jacobian, its branches fitted to the cycle's cap "
+                      "flows (doc/initial.md), or none.");
     prm.enter_subsection("Inflow");
     prm.declare_entry("Face",
                       "inlet",

@@ -80,6 +80,39 @@ namespace kessel::initial
           }
       }
     star = M;
+    set_map(exponential_map(M, period));
+  }
+
+
+
+  OutletShooting::OutletShooting(const dealii::FullMatrix<double> &cycle_map)
+  {
+    AssertThrow(cycle_map.m() > 0 && cycle_map.m() == cycle_map.n(),
+                dealii::ExcMessage("Outlet shooting: a square cycle map."));
+    set_map(cycle_map);
+  }
+
+
+
+  void
+  OutletShooting::set_map(const dealii::FullMatrix<double> &cycle_map)
+  {
+    map                  = cycle_map;
+    const unsigned int m = map.m();
+    newton.reinit(m, m);
+    for (unsigned int r = 0; r < m; ++r)
+      for (unsigned int c = 0; c < m; ++c)
+        newton(r, c) = (r == c ? 1. : 0.) - map(r, c);
+    newton.gauss_jordan();
+  }
+
+
+
+  dealii::FullMatrix<double>
+  OutletShooting::exponential_map(const dealii::FullMatrix<double> &M,
+                                  const double                      period)
+  {
+    const unsigned int m = M.m();
     // RK4 with a step well below the fastest time constant.
     double fastest = 1e300;
     for (unsigned int k = 0; k < m; ++k)
@@ -87,9 +120,9 @@ namespace kessel::initial
     const unsigned int n_steps =
       std::max(100u,
                static_cast<unsigned int>(std::ceil(10. * period / fastest)));
-    const double h = period / n_steps;
-    map.reinit(m, m);
-    dealii::Vector<double> p(m), k1(m), k2(m), k3(m), k4(m), tmp(m);
+    const double               h = period / n_steps;
+    dealii::FullMatrix<double> map(m, m);
+    dealii::Vector<double>     p(m), k1(m), k2(m), k3(m), k4(m), tmp(m);
     for (unsigned int c = 0; c < m; ++c)
       {
         p    = 0.;
@@ -112,11 +145,7 @@ namespace kessel::initial
         for (unsigned int r = 0; r < m; ++r)
           map(r, c) = p[r];
       }
-    newton.reinit(m, m);
-    for (unsigned int r = 0; r < m; ++r)
-      for (unsigned int c = 0; c < m; ++c)
-        newton(r, c) = (r == c ? 1. : 0.) - map(r, c);
-    newton.gauss_jordan();
+    return map;
   }
 
 
@@ -152,6 +181,8 @@ namespace kessel::initial
   std::vector<double>
   OutletShooting::time_constants() const
   {
+    if (star.m() == 0)
+      return {};
     lumped::LinearOutlet l;
     l.M = star;
     l.b.reinit(star.m());

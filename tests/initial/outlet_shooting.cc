@@ -20,6 +20,8 @@
 #include <kessel/initial/outlet_shooting.h>
 #include <kessel/periodicity/outlet_model.h>
 
+#include "coronary_star.h"
+
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -132,28 +134,7 @@ namespace
     explicit CoronaryStar(const double scale)
       : scale(scale)
     {
-      rcr.proximal_resistance = 150.;
-      rcr.distal_resistance   = 1500.;
-      rcr.capacitance         = 4.e-4;
-      rcr.distal_pressure     = 5000.;
-      const double ra1[] = {100., 80.}, rv[] = {2000., 2500.},
-                   cc[] = {1.5e-3, 1.0e-3};
-      for (unsigned int k = 0; k < 2; ++k)
-        {
-          cor[k].Ra  = ra1[k];
-          cor[k].Ram = 200.;
-          cor[k].Rv  = rv[k];
-          cor[k].Ca  = 2.e-4;
-          cor[k].Cim = cc[k];
-          cor[k].Pv  = 1000.;
-          std::vector<double> t, v;
-          for (unsigned int i = 0; i <= 20; ++i)
-            {
-              t.push_back(i / 20.);
-              v.push_back(i < 8 ? 4.e4 * std::sin(M_PI * i / 8.) : 0.);
-            }
-          cor[k].Pim = kessel::base::TimeSeries(t, v, "Pim");
-        }
+      coronary_star::set_outlets(rcr, cor);
     }
 
     std::vector<double>

@@ -86,7 +86,10 @@ namespace kessel::apps
     /**
      * One surrogate-Newton step on the watched outlets' states (if
      * asked and possible): sets them and returns, per cap, the shift of
-     * its pressure at a fixed flow; empty if there is no step.
+     * its pressure at a fixed flow; empty if there is no step. The
+     * surrogate is the star network of the outlets with branches fitted to
+     * the cycle just run (initial::StarNetwork), or without branches if
+     * that cycle's samples are not all at hand.
      */
     std::vector<double>
     accelerate(std::ostream &log);
@@ -120,6 +123,11 @@ namespace kessel::apps
     std::optional<initial::OutletShooting> shooting;
     std::vector<coupling::OutletModel *>   shot; // per watched outlet
     std::vector<double>                    start;
+    /// The watched outlets' linear systems, for the fitted star network.
+    std::vector<lumped::LinearOutlet> networks;
+    /// The current cycle's samples (time, watched cap flows), one per
+    /// time, at most a cycle's.
+    std::vector<std::pair<double, std::vector<double>>> cycle;
   };
 } // namespace kessel::apps
 

@@ -43,6 +43,11 @@ namespace kessel::initial
     OutletShooting(const std::vector<lumped::LinearOutlet> &outlets,
                    double                                   period);
 
+    /// The Newton step of any surrogate's cycle map @p cycle_map (e.g.
+    /// StarNetwork's, fitted to a cycle of the run); time_constants() is
+    /// then empty.
+    explicit OutletShooting(const dealii::FullMatrix<double> &cycle_map);
+
     /// The capacitor pressures (dyn/cm^2; every network state, stacked)
     /// for the next cycle from those at the start and the end of the last
     /// one.
@@ -61,6 +66,13 @@ namespace kessel::initial
     time_constants() const;
 
   private:
+    /// exp(M T) by RK4 per unit vector.
+    static dealii::FullMatrix<double>
+    exponential_map(const dealii::FullMatrix<double> &M, double period);
+
+    void
+    set_map(const dealii::FullMatrix<double> &cycle_map);
+
     dealii::FullMatrix<double> star, map, newton;
   };
 } // namespace kessel::initial
