@@ -83,7 +83,8 @@ def main(report):
                [max(0, int(r[key])) for r in summary], width=0.4,
                label=label)
     ax.set_xticks(list(x))
-    ax.set_xticklabels([r["initial_condition"] for r in summary])
+    ax.set_xticklabels([r["initial_condition"] for r in summary],
+                       rotation=30, ha="right")
     ax.set_ylabel("cycles to the periodic state")
     ax.legend()
     fig.tight_layout()

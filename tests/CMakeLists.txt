@@ -27,7 +27,7 @@ foreach(_script failed_runs_keep_results mesh_and_network pipeline_aorta
         example_3d bad_inputs reproducible checkpoint_restart oned_checkpoint
         zerod_checkpoint parameter_reference guide_examples self_contained
         many_outlets simvascular_project svmultiphysics_case help
-        step_recovery pipeline_resume coronary_outlet
+        step_recovery pipeline_resume coronary_outlet nonlinear_lpn_outlet
         preconditioner_reuse)
   add_test(NAME cli/${_script}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/${_script}.sh

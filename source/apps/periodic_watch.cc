@@ -77,11 +77,17 @@ namespace kessel::apps
               m == models.end() ?
                 nullptr :
                 dynamic_cast<const coupling::LinearNetworkOutlet *>(m->second);
-            AssertThrow(network != nullptr, dealii::ExcInternalError());
-            outlets.push_back(
-              {c->first,
-               periodicity::OutletModel::make_network(network->system,
-                                                      period)});
+            if (network != nullptr)
+              outlets.push_back(
+                {c->first,
+                 periodicity::OutletModel::make_network(network->system,
+                                                        period)});
+            else
+              // Not linear: its cycle by shooting.
+              outlets.push_back(
+                {c->first,
+                 periodicity::OutletModel::make_nonlinear_network(
+                   c->second.lpn_file, c->second.lpn_inlet)});
           }
         else if (c->second.type == "CORONARY")
           outlets.push_back(
@@ -93,8 +99,13 @@ namespace kessel::apps
       }
     monitor.emplace(outlets, period, settings.tolerance);
 
-    for (const auto &o : outlets)
-      networks.push_back(o.model.linear_system());
+    const bool linear =
+      std::all_of(outlets.begin(), outlets.end(), [](const auto &o) {
+        return o.model.is_linear();
+      });
+    if (linear)
+      for (const auto &o : outlets)
+        networks.push_back(o.model.linear_system());
     const bool star =
       !networks.empty() && std::all_of(networks.begin(),
                                        networks.end(),
@@ -114,6 +125,13 @@ namespace kessel::apps
               << std::ceil(-tau / period * std::log(settings.tolerance))
               << " cycles to the tolerance\n"
               << std::defaultfloat;
+      }
+    if (settings.acceleration == "surrogate-newton" && !linear)
+      {
+        log << "Warning: the surrogate-Newton outlet step needs linear "
+               "outlet networks (a watched LPN has valves or stenosis "
+               "terms); it is not applied\n";
+        return;
       }
     if (settings.acceleration != "surrogate-newton" || networks.empty())
       return;

@@ -23,10 +23,11 @@ namespace kessel::apps
       "RESISTANCE R [Pd]; cap: PRESSURE P; cap: CORONARY Ra1 Ra2 Rv1 Ca Cc "
       "PIM_FILE [P_v]; cap: LPN NETWORK.json [INLET]` (dyn s/cm^5, "
       "cm^5/dyn, dyn/cm^2; PIM_FILE the intramyocardial pressure table `t "
-      "Pim` in s and dyn/cm^2, periodic; NETWORK.json a linear svZeroDSolver "
+      "Pim` in s and dyn/cm^2, periodic; NETWORK.json an svZeroDSolver "
       "network in CGS whose FLOW condition INLET takes the cap flow, its "
-      "tables periodic with the inflow; files relative to the parameter "
-      "file); coupled implicitly.");
+      "tables periodic with the inflow, stepped exactly if linear, by its "
+      "own 0D blocks if not (valves, stenosis terms); files relative to the "
+      "parameter file); coupled implicitly.");
     prm.declare_entry(
       "Run until periodic",
       "false",

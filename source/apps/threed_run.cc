@@ -13,6 +13,8 @@
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
 #include <kessel/coupling/linear_outlet.h>
+#include <kessel/coupling/lumped_outlet.h>
+#include <kessel/lumped/svzerod_reader.h>
 #include <kessel/network/vessel_network.h>
 #include <kessel/periodicity/outlet_model.h>
 
@@ -39,6 +41,10 @@ namespace kessel::apps
       if (c.type == "PRESSURE")
         return std::make_shared<coupling::PressureOutlet>(
           base::TimeSeries(c.values[0]));
+      if (c.type == "LPN" && !c.linear_network(period))
+        // Valves, stenosis terms: the network's own 0D blocks, at rest.
+        return std::make_shared<coupling::LumpedOutlet>(
+          lumped::read_svzerod_json(c.lpn_file), c.lpn_inlet);
       if (c.type == "CORONARY" || c.type == "LPN")
         {
           // Stepped exactly; every state starts at rest (Q = 0).

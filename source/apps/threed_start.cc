@@ -6,6 +6,7 @@
 #include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/coupling/linear_outlet.h>
+#include <kessel/coupling/lumped_outlet.h>
 #include <kessel/initial/oned_start.h>
 #include <kessel/initial/steady_start.h>
 #include <kessel/network/builtin_models.h>
@@ -278,6 +279,13 @@ namespace kessel::apps
               steady[id]      = std::make_shared<coupling::ResistanceOutlet>(
                 base::TimeSeries(P1 - P0), base::TimeSeries(P0));
             }
+          else
+            AssertThrow(
+              dynamic_cast<coupling::LumpedOutlet *>(model.get()) == nullptr,
+              dealii::ExcMessage(
+                "Initial condition steady: the outlet '" + faces.at(id).name +
+                "' is a nonlinear LPN network (valves, stenosis terms), "
+                "which has no steady resistance; start from zero or 1d."));
         initial::SteadyStartOptions options;
         options.time_step = steady_time_step > 0. ? steady_time_step :
                             table.is_constant()   ? 1. :
@@ -321,6 +329,11 @@ namespace kessel::apps
     AssertThrow(initial_condition == "1d",
                 dealii::ExcMessage("Unknown initial condition '" +
                                    initial_condition + "'."));
+    for (const auto &[id, model] : simulation.outlets)
+      if (dynamic_cast<coupling::LumpedOutlet *>(model.get()) != nullptr)
+        log << "Initial condition: the outlet '" << faces.at(id).name
+            << "' is a nonlinear LPN network; its states start at rest (the "
+               "1D start hands over linear outlets' states only)\n";
     const auto         &serial = simulation.mesh.serial;
     std::vector<double> values(4 * serial.points.size());
     std::vector<double> capacitors(rcrs.size());
@@ -367,7 +380,7 @@ namespace kessel::apps
           capacitors[k++] = p->second;
         }
       // Every state of a coronary (or other linear network) outlet from
-      // its 1D twin.
+      // its 1D twin. A nonlinear network starts at rest (said below).
       k = 0;
       for (const auto &[name, network] : networks)
         {

@@ -110,6 +110,51 @@ namespace kessel::lumped
           inv(i, j) = L(i, j);
       return inv;
     }
+    /// Why the network (initialized, transient) is not linear and
+    /// time-invariant seen from its inlet, or empty: the Jacobians at
+    /// another time, and the residual at a sample state, must be those at
+    /// t = 0 (@p F, @p E).
+    std::string
+    nonlinearity(const Network     &network,
+                 const FlowBC      &flow_bc,
+                 const unsigned int inlet_row,
+                 const double       period,
+                 const Matrix      &F,
+                 const Matrix      &E)
+    {
+      const unsigned int n  = network.n_unknowns();
+      const double       t1 = 0.371 * (period > 0. ? period : 1.);
+      Matrix             dF = jacobian(network, t1, 1., 0.);
+      Matrix             dE = jacobian(network, t1, 0., 1.);
+      dF.add(-1., F);
+      dE.add(-1., E);
+      if (!(norm(dF) <= 1e-12 * norm(F) && norm(dE) <= 1e-12 * norm(E)))
+        return "the network's coefficients vary in time (a time-dependent "
+               "resistance?): the linear outlet theory needs a "
+               "time-invariant network.";
+      Vector y(n), ydot(n);
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          y[i]    = 1.e3 * std::sin(1.3 * i + 0.7);
+          ydot[i] = 1.e2 * std::cos(0.9 * i + 0.2);
+        }
+      const double q_table = flow_bc.flow.value(t1);
+      const Vector r0 =
+        residual(network, inlet_row, t1, Vector(n), Vector(n), q_table);
+      Vector r = residual(network, inlet_row, t1, y, ydot, q_table);
+      Vector linear(n), tmp(n);
+      F.vmult(linear, y);
+      E.vmult(tmp, ydot);
+      linear += tmp;
+      linear += r0;
+      const double scale = linear.l2_norm() + r0.l2_norm();
+      r -= linear;
+      if (!(r.l2_norm() <= 1e-9 * scale))
+        return "the network is not linear (valves, stenosis terms, ...): "
+               "its exact periodic state and time constants are not "
+               "available from the linear outlet theory.";
+      return "";
+    }
   } // namespace
 
 
@@ -160,42 +205,10 @@ namespace kessel::lumped
     const Matrix F = jacobian(network, 0., 1., 0.);
     const Matrix E = jacobian(network, 0., 0., 1.);
 
-    // Linear and time-invariant: the Jacobians at another time, and the
-    // residual at a sample state, must be those at t = 0.
     {
-      const double t1 = 0.371 * (period > 0. ? period : 1.);
-      Matrix       dF = jacobian(network, t1, 1., 0.);
-      Matrix       dE = jacobian(network, t1, 0., 1.);
-      dF.add(-1., F);
-      dE.add(-1., E);
-      AssertThrow(norm(dF) <= 1e-12 * norm(F) && norm(dE) <= 1e-12 * norm(E),
-                  dealii::ExcMessage(
-                    where + ": the network's coefficients vary in time (a "
-                            "time-dependent resistance?): the linear outlet "
-                            "theory needs a time-invariant network."));
-      Vector y(n), ydot(n);
-      for (unsigned int i = 0; i < n; ++i)
-        {
-          y[i]    = 1.e3 * std::sin(1.3 * i + 0.7);
-          ydot[i] = 1.e2 * std::cos(0.9 * i + 0.2);
-        }
-      const double q_table = flow_bc.flow.value(t1);
-      const Vector r0 =
-        residual(network, inlet_row, t1, Vector(n), Vector(n), q_table);
-      Vector r = residual(network, inlet_row, t1, y, ydot, q_table);
-      Vector linear(n), tmp(n);
-      F.vmult(linear, y);
-      E.vmult(tmp, ydot);
-      linear += tmp;
-      linear += r0;
-      const double scale = linear.l2_norm() + r0.l2_norm();
-      r -= linear;
-      AssertThrow(r.l2_norm() <= 1e-9 * scale,
-                  dealii::ExcMessage(
-                    where + ": the network is not linear (valves, stenosis "
-                            "terms, ...): its exact periodic state and time "
-                            "constants are not available from the linear "
-                            "outlet theory."));
+      const std::string problem =
+        nonlinearity(network, flow_bc, inlet_row, period, F, E);
+      AssertThrow(problem.empty(), dealii::ExcMessage(where + ": " + problem));
     }
 
     // E = U diag(sigma) V^T; rank r.
@@ -345,30 +358,65 @@ namespace kessel::lumped
 
 
 
+  std::string
+  outlet_network_inlet(const Model       &model,
+                       const std::string &inlet,
+                       const std::string &filename)
+  {
+    if (!inlet.empty())
+      return inlet;
+    std::string name;
+    for (const auto &b : model.boundaries)
+      if (b.type == "FLOW")
+        {
+          AssertThrow(name.empty(),
+                      dealii::ExcMessage(
+                        filename + ": several FLOW boundary conditions ('" +
+                        name + "', '" + b.name +
+                        "'): name the one that takes the outlet flow."));
+          name = b.name;
+        }
+    AssertThrow(!name.empty(),
+                dealii::ExcMessage(filename +
+                                   ": no FLOW boundary condition to take "
+                                   "the outlet flow."));
+    return name;
+  }
+
+
+
+  std::string
+  network_nonlinearity(std::shared_ptr<Model> model,
+                       const std::string     &inlet,
+                       const double           period)
+  {
+    Network     &network = model->network;
+    const Block *source  = network.find_block(inlet);
+    const auto  *flow_bc = dynamic_cast<const FlowBC *>(source);
+    AssertThrow(flow_bc != nullptr,
+                dealii::ExcMessage("The network has no FLOW boundary "
+                                   "condition '" +
+                                   inlet + "' to take the outlet flow."));
+    network.set_steady(false);
+    const Vector zero(network.n_unknowns());
+    network.initialize(0., zero, zero);
+    return nonlinearity(network,
+                        *flow_bc,
+                        source->equations[0],
+                        period,
+                        jacobian(network, 0., 1., 0.),
+                        jacobian(network, 0., 0., 1.));
+  }
+
+
+
   LinearOutlet
   read_linear_outlet_network(const std::string &filename,
                              const std::string &inlet,
                              const double       period)
   {
     std::shared_ptr<Model> model = read_svzerod_json(filename);
-    std::string            name  = inlet;
-    if (name.empty())
-      {
-        for (const auto &b : model->boundaries)
-          if (b.type == "FLOW")
-            {
-              AssertThrow(name.empty(),
-                          dealii::ExcMessage(
-                            filename + ": several FLOW boundary conditions ('" +
-                            name + "', '" + b.name +
-                            "'): name the one that takes the outlet flow."));
-              name = b.name;
-            }
-        AssertThrow(!name.empty(),
-                    dealii::ExcMessage(filename +
-                                       ": no FLOW boundary condition to take "
-                                       "the outlet flow."));
-      }
-    return linear_outlet_of_network(model, name, period, filename);
+    return linear_outlet_of_network(
+      model, outlet_network_inlet(*model, inlet, filename), period, filename);
   }
 } // namespace kessel::lumped

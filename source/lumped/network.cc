@@ -34,6 +34,28 @@ namespace kessel::lumped
 
 
 
+  Block &
+  Network::replace_block(std::unique_ptr<Block> block)
+  {
+    const auto it = block_by_name.find(block->name());
+    AssertThrow(it != block_by_name.end(),
+                dealii::ExcMessage("The 0D network has no block '" +
+                                   block->name() + "' to replace."));
+    auto &old = block_list[it->second];
+    AssertThrow(block->n_internal_variables() == old->n_internal_variables(),
+                dealii::ExcMessage("0D block '" + block->name() +
+                                   "': a replacement needs as many internal "
+                                   "variables."));
+    block->inlet_connections  = old->inlet_connections;
+    block->outlet_connections = old->outlet_connections;
+    block->variables          = old->variables;
+    block->equations          = old->equations;
+    old                       = std::move(block);
+    return *old;
+  }
+
+
+
   void
   Network::finalize()
   {

@@ -5,6 +5,7 @@
 #include <kessel/base/text_file.h>
 #include <kessel/base/time_series.h>
 #include <kessel/lumped/linear_network.h>
+#include <kessel/lumped/svzerod_reader.h>
 #include <kessel/network/outlet_conditions.h>
 
 #include <algorithm>
@@ -57,6 +58,22 @@ namespace kessel::network
     AssertThrow(type == "LPN",
                 dealii::ExcMessage(origin + ": not an LPN condition."));
     return lumped::read_linear_outlet_network(lpn_file, lpn_inlet, period);
+  }
+
+
+
+  bool
+  OutletCondition::linear_network(const double period) const
+  {
+    AssertThrow(type == "LPN",
+                dealii::ExcMessage(origin + ": not an LPN condition."));
+    std::shared_ptr<lumped::Model> model = lumped::read_svzerod_json(lpn_file);
+    return lumped::network_nonlinearity(model,
+                                        lumped::outlet_network_inlet(*model,
+                                                                     lpn_inlet,
+                                                                     lpn_file),
+                                        period)
+      .empty();
   }
 
 

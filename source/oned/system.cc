@@ -3,8 +3,10 @@
 #include <deal.II/grid/grid_generator.h>
 
 #include <kessel/coupling/linear_outlet.h>
+#include <kessel/coupling/lumped_outlet.h>
 #include <kessel/lumped/coronary.h>
 #include <kessel/lumped/linear_network.h>
+#include <kessel/lumped/svzerod_reader.h>
 #include <kessel/oned/system.h>
 
 #include <Sacado.hpp>
@@ -146,6 +148,22 @@ namespace kessel::oned
           const auto  &inlet = model.tables.at(model.options.inlet_table);
           const double period =
             inlet.size() > 1 ? inlet.back().first - inlet.front().first : 0.;
+          std::shared_ptr<lumped::Model> network =
+            lumped::read_svzerod_json(segment.outlet_network);
+          const std::string name =
+            lumped::outlet_network_inlet(*network,
+                                         segment.outlet_network_inlet,
+                                         segment.outlet_network);
+          if (!lumped::network_nonlinearity(network, name, period).empty())
+            {
+              // Valves, stenosis terms: the network's own 0D blocks; its
+              // cycle by shooting.
+              if (period > 0.)
+                periodic = periodicity::OutletModel::make_nonlinear_network(
+                  segment.outlet_network, name);
+              return std::make_unique<coupling::LumpedOutlet>(
+                lumped::read_svzerod_json(segment.outlet_network), name);
+            }
           const auto system =
             lumped::read_linear_outlet_network(segment.outlet_network,
                                                segment.outlet_network_inlet,

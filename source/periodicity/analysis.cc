@@ -77,13 +77,18 @@ namespace kessel::periodicity
                                        "': one flow and one pressure per "
                                        "time are needed."));
         OutletAnalysis result;
-        result.name             = outlet.name;
-        result.model            = outlet.model;
-        const double tau        = outlet.model.time_constant();
-        result.tau_over_T       = tau / period;
-        result.alpha            = tau > 0. ? 1. / std::expm1(period / tau) : 0.;
-        result.cycles_from_rest = static_cast<unsigned int>(
-          std::ceil(-tau / period * std::log(tolerance)));
+        result.name  = outlet.name;
+        result.model = outlet.model;
+        // A nonlinear network's time constants are those of its cycle
+        // under the simulated flow: known once a cycle is shot (below).
+        double     tau               = outlet.model.time_constant();
+        const auto set_time_constant = [&]() {
+          result.tau_over_T = tau / period;
+          result.alpha      = tau > 0. ? 1. / std::expm1(period / tau) : 0.;
+          result.cycles_from_rest = static_cast<unsigned int>(
+            std::ceil(-tau / period * std::log(tolerance)));
+        };
+        set_time_constant();
 
         CycleSamples previous_flow;
         double       previous_mean_pressure = 0.;
@@ -105,16 +110,25 @@ namespace kessel::periodicity
             m.mean_flow     = cycle_mean(Q);
             m.mean_pressure = cycle_mean(P);
             m.mean_pressure_periodic =
-              outlet.model.periodic_mean_pressure(m.mean_flow);
+              outlet.model.is_linear() ?
+                outlet.model.periodic_mean_pressure(m.mean_flow) :
+                cycle_mean(periodic);
+            if (!outlet.model.is_linear())
+              {
+                tau = outlet.model.time_constant();
+                set_time_constant();
+              }
             const double scale = m.mean_pressure_periodic;
             if (!(scale > 0.) && result.not_analysed.empty())
               {
                 std::ostringstream reason;
-                reason << "its periodic mean pressure, "
-                       << outlet.model.distal_pressure() << " + "
-                       << outlet.model.total_resistance() << " x "
-                       << m.mean_flow << " = " << scale << " dyn/cm^2 in cycle "
-                       << n << ", is not positive (mean flow "
+                reason << "its periodic mean pressure, ";
+                if (outlet.model.is_linear())
+                  reason << outlet.model.distal_pressure() << " + "
+                         << outlet.model.total_resistance() << " x "
+                         << m.mean_flow << " = ";
+                reason << scale << " dyn/cm^2 in cycle " << n
+                       << ", is not positive (mean flow "
                        << (m.mean_flow < 0. ? "into" : "out of")
                        << " the model), so relative errors are undefined";
                 result.not_analysed = reason.str();

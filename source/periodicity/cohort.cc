@@ -120,6 +120,7 @@ namespace kessel::periodicity
                 break;
               case OutletModel::Type::coronary:
               case OutletModel::Type::network:
+              case OutletModel::Type::nonlinear_network:
                 ++row.n_coronary;
                 break;
             }

@@ -1,8 +1,11 @@
 #include <deal.II/base/exceptions.h>
 
+#include <kessel/lumped/linear_network.h>
+#include <kessel/lumped/svzerod_reader.h>
 #include <kessel/periodicity/outlet_model.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace kessel::periodicity
@@ -67,6 +70,33 @@ namespace kessel::periodicity
 
 
 
+  OutletModel
+  OutletModel::make_nonlinear_network(const std::string &file,
+                                      const std::string &inlet)
+  {
+    OutletModel m;
+    m.type     = Type::nonlinear_network;
+    m.shooting = std::make_shared<const lumped::NetworkShooting>(file, inlet);
+    return m;
+  }
+
+
+
+  OutletModel
+  OutletModel::make_lpn(const std::string &file,
+                        const std::string &inlet,
+                        const double       period)
+  {
+    std::shared_ptr<lumped::Model> model = lumped::read_svzerod_json(file);
+    const std::string name = lumped::outlet_network_inlet(*model, inlet, file);
+    if (lumped::network_nonlinearity(model, name, period).empty())
+      return make_network(
+        lumped::linear_outlet_of_network(model, name, period, file), period);
+    return make_nonlinear_network(file, name);
+  }
+
+
+
   std::string
   OutletModel::type_name() const
   {
@@ -80,6 +110,8 @@ namespace kessel::periodicity
           return "coronary";
         case Type::network:
           return "LPN";
+        case Type::nonlinear_network:
+          return "LPN (nonlinear)";
       }
     return "";
   }
@@ -103,6 +135,8 @@ namespace kessel::periodicity
           return linear_system().time_constants();
         case Type::network:
           return network->time_constants();
+        case Type::nonlinear_network:
+          return shooting->time_constants();
       }
     return {};
   }
@@ -131,6 +165,8 @@ namespace kessel::periodicity
           return coronary.Ra + coronary.Ram + coronary.Rv;
         case Type::network:
           return network_resistance;
+        case Type::nonlinear_network:
+          return std::numeric_limits<double>::quiet_NaN();
       }
     return 0.;
   }
@@ -150,6 +186,8 @@ namespace kessel::periodicity
           return coronary.Pv;
         case Type::network:
           return network_distal_pressure;
+        case Type::nonlinear_network:
+          return std::numeric_limits<double>::quiet_NaN();
       }
     return 0.;
   }
@@ -177,6 +215,11 @@ namespace kessel::periodicity
   {
     if (type == Type::network)
       return *network;
+    AssertThrow(type != Type::nonlinear_network,
+                dealii::ExcMessage("The network of " + shooting->file() +
+                                   " is not linear: it has no linear system "
+                                   "(time constants, exact cycle, the "
+                                   "surrogate-Newton step)."));
     lumped::LinearOutlet l;
     switch (type)
       {
@@ -253,6 +296,9 @@ namespace kessel::periodicity
             };
             return l;
           }
+        case Type::network:
+        case Type::nonlinear_network:
+          break; // above
       }
     return l;
   }
@@ -270,6 +316,8 @@ namespace kessel::periodicity
       return linear_system().periodic_pressure(times, flow);
     if (type == Type::network)
       return network->periodic_pressure(times, flow);
+    if (type == Type::nonlinear_network)
+      return shooting->periodic_cycle(times, flow).pressure;
     std::vector<double> p(flow.size());
     if (type == Type::resistance)
       {
@@ -319,6 +367,11 @@ namespace kessel::periodicity
                         dealii::ExcMessage(m.str()));
             return;
           }
+        case Type::nonlinear_network:
+          AssertThrow(shooting != nullptr,
+                      dealii::ExcMessage("LPN outlet '" + name +
+                                         "': no network."));
+          return;
         case Type::network:
           AssertThrow(network != nullptr,
                       dealii::ExcMessage("LPN outlet '" + name +

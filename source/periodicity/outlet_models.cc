@@ -167,10 +167,7 @@ namespace kessel::periodicity
           values.contains("inlet") && values.at("inlet").is_string() ?
             values.at("inlet").get<std::string>() :
             "";
-        add(name,
-            OutletModel::make_network(
-              lumped::read_linear_outlet_network(file, inlet, models.period),
-              models.period));
+        add(name, OutletModel::make_lpn(file, inlet, models.period));
       }
     return models;
   }

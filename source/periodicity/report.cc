@@ -53,7 +53,11 @@ namespace kessel::periodicity
   std::string
   outlet_count(const Analysis &analysis)
   {
-    unsigned int n[3] = {0, 0, 0};
+    // One count per OutletModel::Type.
+    constexpr unsigned int n_types        = 5;
+    const char            *names[n_types] = {
+                 "RCR", "resistance", "coronary", "LPN", "nonlinear LPN"};
+    unsigned int n[n_types] = {0, 0, 0, 0, 0};
     for (const auto &o : analysis.outlets)
       ++n[static_cast<int>(o.model.type)];
     const std::size_t  total = analysis.outlets.size();
@@ -63,9 +67,8 @@ namespace kessel::periodicity
     else
       {
         s << total << " outlet" << (total == 1 ? "" : "s") << " (";
-        const char *names[3] = {"RCR", "resistance", "coronary"};
-        bool        first    = true;
-        for (unsigned int k = 0; k < 3; ++k)
+        bool first = true;
+        for (unsigned int k = 0; k < n_types; ++k)
           if (n[k] > 0)
             {
               s << (first ? "" : ", ") << n[k] << ' ' << names[k];

@@ -4,6 +4,7 @@
 #include <kessel/coupling/outlet_model.h>
 #include <kessel/lumped/boundary_conditions.h>
 #include <kessel/lumped/generalized_alpha.h>
+#include <kessel/lumped/model.h>
 #include <kessel/lumped/network.h>
 
 #include <memory>
@@ -35,13 +36,15 @@ namespace kessel::coupling
 
 
   /**
-   * Any 0D network as an outlet: the coupled model's outlet flow drives the
-   * network's CoupledFlow block, and the outlet pressure is the pressure at
-   * that block's connection after one generalised-alpha step of the
-   * network. The blocks (CORONARY, RCR, vessels, ...) are the 0D solver's
-   * own, so a model exists once. Per step the map Q_{n+1} -> P_{n+1} is
-   * taken affine, from two trial steps (exact for linear networks); commit()
-   * takes the real step.
+   * Any 0D network as an outlet, linear or not (valves, stenosis terms):
+   * the coupled model's outlet flow drives the network's CoupledFlow block,
+   * and the outlet pressure is the pressure at that block's connection
+   * after one generalised-alpha step of the network. The blocks (CORONARY,
+   * RCR, vessels, valves, ...) are the 0D solver's own, so a model exists
+   * once. pressure() takes the trial step to the given flow, so the coupled
+   * Newton iteration sees the network's own P(Q_{n+1}); dP/dQ is its
+   * difference quotient; commit() takes the real step. Linear networks are
+   * better served by LinearNetworkOutlet (exact steps, the limit cycle).
    */
   class LumpedOutlet : public OutletModel
   {
@@ -55,6 +58,17 @@ namespace kessel::coupling
                  const unsigned int               connection,
                  const double                     rho_infinity = 0.5);
 
+    /**
+     * The svZeroDSolver model @p model seen from its FLOW block @p inlet
+     * (empty: the only one), which is replaced by the coupled flow. The
+     * network starts from @p model's initial values (zero where none are
+     * given), made steady at zero flow if the file's steady_initial is on
+     * (svZeroDSolver's default). @p model's unknown names name the states,
+     * its rho_infinity is the step's.
+     */
+    LumpedOutlet(std::unique_ptr<lumped::Model> model,
+                 const std::string             &inlet);
+
     void
     begin_step(const double time,
                const double dt,
@@ -65,20 +79,31 @@ namespace kessel::coupling
     dpressure_dflow(const double flow_end) const override;
     void
     commit(const double flow_end) override;
+    /// Every unknown of the network (pressures, flows, internal variables)
+    /// by its svZeroDSolver name.
+    std::vector<std::pair<std::string, double>>
+    states() const override;
+    void
+    save(std::ostream &out) const override;
+    void
+    load(std::istream &in) override;
 
   private:
     /// The pressure after a trial step to @p flow_end.
     double
-    trial(const double flow_end);
+    trial(const double flow_end) const;
 
-    std::unique_ptr<lumped::Network>          network;
-    CoupledFlow                              &source;
-    const unsigned int                        connection;
-    const double                              rho_infinity;
-    lumped::State                             state;
-    std::unique_ptr<lumped::GeneralizedAlpha> integrator;
-    double                                    integrator_dt = 0.;
-    double                                    p_at_zero = 0., slope = 0.;
+    std::unique_ptr<lumped::Model>   model; // may be null
+    std::unique_ptr<lumped::Network> owned; // may be null
+    lumped::Network                 *network;
+    CoupledFlow                     *source;
+    const unsigned int               connection;
+    const double                     rho_infinity;
+    lumped::State                    state;
+    /// Mutable: trial steps are taken in the const pressure().
+    mutable std::unique_ptr<lumped::GeneralizedAlpha> integrator;
+    double                                            integrator_dt = 0.;
+    std::vector<std::string>                          names;
   };
 } // namespace kessel::coupling
 

@@ -39,6 +39,26 @@ namespace kessel::lumped
                            const std::string     &where);
 
   /**
+   * Why the network of @p model seen from its FLOW block @p inlet is not
+   * linear and time-invariant (the checks of linear_outlet_of_network()),
+   * or empty if it is: a network with valves or stenosis terms is coupled
+   * through its own 0D blocks instead (coupling::LumpedOutlet), and its
+   * periodic state found by shooting (lumped::NetworkShooting).
+   */
+  std::string
+  network_nonlinearity(std::shared_ptr<Model> model,
+                       const std::string     &inlet,
+                       double                 period);
+
+  /// The FLOW block of @p model that takes the outlet flow: @p inlet, or
+  /// if that is empty the network's only FLOW boundary condition (@p
+  /// filename names the network in messages).
+  std::string
+  outlet_network_inlet(const Model       &model,
+                       const std::string &inlet,
+                       const std::string &filename);
+
+  /**
    * The network of the svZeroDSolver JSON @p filename with its inlet
    * @p inlet (empty: the one FLOW boundary condition) as a LinearOutlet
    * (linear_outlet_of_network()).

@@ -51,6 +51,16 @@ namespace kessel::lumped
     unsigned int
     flow_index(const unsigned int connection) const;
 
+    /**
+     * Replaces the finalized network's block called @p name by @p block
+     * (same name, connections and number of internal variables, which take
+     * over its unknowns and equations): how a coupled solver puts its own
+     * flow source where an input file has a FLOW table. Returns the new
+     * block.
+     */
+    Block &
+    replace_block(std::unique_ptr<Block> block);
+
     /// The block called @p name, or nullptr.
     const Block *
     find_block(const std::string &name) const;

@@ -56,6 +56,12 @@ namespace kessel::network
     lumped::LinearOutlet
     network(const double period) const;
 
+    /// LPN: whether its network is linear and time-invariant (a
+    /// LinearOutlet); if not, it is coupled through its own 0D blocks
+    /// (coupling::LumpedOutlet) and its periodic state found by shooting.
+    bool
+    linear_network(const double period) const;
+
     /// The distal pressure (RCR, RESISTANCE) as a constant or a table.
     base::TimeSeries
     distal_pressure() const;

@@ -3,6 +3,7 @@
 
 #include <kessel/lumped/coronary.h>
 #include <kessel/lumped/linear_outlet.h>
+#include <kessel/lumped/network_shooting.h>
 #include <kessel/lumped/windkessel.h>
 
 #include <memory>
@@ -34,7 +35,11 @@ namespace kessel::periodicity
       resistance,
       coronary,
       /// Any linear 0D network (an svZeroDSolver JSON seen from its inlet).
-      network
+      network,
+      /// A nonlinear one (valves, stenosis terms): its cycle by shooting
+      /// (lumped::NetworkShooting), its time constants the Floquet
+      /// multipliers of the last cycle.
+      nonlinear_network
     };
 
     Type                  type = Type::rcr;
@@ -44,7 +49,8 @@ namespace kessel::periodicity
     lumped::CoronaryBC::Parameters coronary;
     /// Type network: the network as a linear outlet, and its periodic
     /// sources' mean steady state (P = distal + R Q for a constant Q).
-    std::shared_ptr<const lumped::LinearOutlet> network;
+    std::shared_ptr<const lumped::LinearOutlet>    network;
+    std::shared_ptr<const lumped::NetworkShooting> shooting;
     double network_distal_pressure = 0., network_resistance = 0.;
 
     OutletModel() = default;
@@ -63,7 +69,28 @@ namespace kessel::periodicity
     static OutletModel
     make_network(const lumped::LinearOutlet &system, const double period);
 
-    /// "RCR", "resistance", "coronary" or "LPN".
+    /// The svZeroDSolver network of @p file seen from its FLOW block
+    /// @p inlet, not linear: no closed-form mean, cycle or time constant.
+    static OutletModel
+    make_nonlinear_network(const std::string &file, const std::string &inlet);
+
+    /// The network of @p file seen from its FLOW block @p inlet (empty:
+    /// the only one): make_network() if it is linear and time-invariant,
+    /// else make_nonlinear_network().
+    static OutletModel
+    make_lpn(const std::string &file,
+             const std::string &inlet,
+             const double       period);
+
+    /// Whether the periodic cycle mean follows from the mean flow alone
+    /// (linear models); otherwise it is the mean of periodic_pressure().
+    bool
+    is_linear() const
+    {
+      return type != Type::nonlinear_network;
+    }
+
+    /// "RCR", "resistance", "coronary", "LPN" or "LPN (nonlinear)".
     std::string
     type_name() const;
 
