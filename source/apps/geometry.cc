@@ -13,6 +13,7 @@
 #include <kessel/network/vessel_network.h>
 #include <kessel/oned/svoned_writer.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <map>
@@ -218,7 +219,20 @@ namespace kessel::apps
 
     const std::string output = a.options.at("--output");
     std::filesystem::create_directories(output);
-    oned::write_svoned(net.oned_model(reduced, "model_"), output + "/model.in");
+    {
+      const auto oned_model = net.oned_model(reduced, "model_");
+      const bool lpn =
+        std::any_of(oned_model.segments.begin(),
+                    oned_model.segments.end(),
+                    [](const auto &s) { return s.outlet_condition == "LPN"; });
+      if (lpn)
+        // svOneDSolver has no outlet networks; Kessel's own 1D model (the
+        // pipeline's 1D start) and the 0D model below take them.
+        log << "Warning: model.in (svOneDSolver) is not written: it cannot "
+               "hold LPN outlets; model_0d.json holds them\n";
+      else
+        oned::write_svoned(oned_model, output + "/model.in");
+    }
     {
       base::AtomicFile json(output + "/model_0d.json");
       json.stream() << net.zerod_model(reduced).dump(2) << '\n';

@@ -3,6 +3,7 @@
 
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/time_series.h>
+#include <kessel/network/lpn_merge.h>
 #include <kessel/network/vessel_network.h>
 
 #include <algorithm>
@@ -430,6 +431,8 @@ namespace kessel::network
                      {"bc_values", {{"Q", q}, {"t", t}}}});
     }
     nlohmann::ordered_json vessels = nlohmann::ordered_json::array();
+    // LPN outlets: (vessel, cap), merged below.
+    std::vector<std::pair<unsigned int, std::string>> networks;
     for (unsigned int s = 0; s < segments.size(); ++s)
       {
         const VesselSegment   &v = segments[s];
@@ -440,38 +443,42 @@ namespace kessel::network
           {
             vessel["boundary_conditions"]["outlet"] = v.outlet;
             const OutletCondition &c = outlet_condition(p, v.outlet);
-            AssertThrow(c.type != "LPN",
-                        dealii::ExcMessage(
-                          "The 0D model: the outlet cap '" + v.outlet +
-                          "' is an LPN network, which Kessel does not merge "
-                          "into the 0D model's JSON yet."));
-            const auto            &x = c.values;
-            nlohmann::ordered_json values;
-            if (c.type == "RCR")
-              values = {{"Rp", x[0]}, {"C", x[1]}, {"Rd", x[2]}, {"Pd", x[3]}};
-            else if (c.type == "RESISTANCE")
-              values = {{"R", x[0]}, {"Pd", x[1]}};
-            else if (c.type == "CORONARY")
-              values = {{"Ra1", x[0]},
-                        {"Ra2", x[1]},
-                        {"Rv1", x[2]},
-                        {"Ca", x[3]},
-                        {"Cc", x[4]},
-                        {"P_v", x[5]},
-                        {"t", c.pim_times},
-                        {"Pim", c.pim_values}};
+            if (c.type == "LPN")
+              networks.emplace_back(s, v.outlet);
             else
-              values = {{"P", x[0]}};
-            if (!c.pd_times.empty()) // svZeroDSolver's Pd(t): lists with t
               {
-                values["Pd"] = c.pd_values;
-                values["t"]  = c.pd_times;
-                if (c.type == "RESISTANCE")
-                  values["R"] = std::vector<double>(c.pd_times.size(), x[0]);
+                const auto            &x = c.values;
+                nlohmann::ordered_json values;
+                if (c.type == "RCR")
+                  values = {{"Rp", x[0]},
+                            {"C", x[1]},
+                            {"Rd", x[2]},
+                            {"Pd", x[3]}};
+                else if (c.type == "RESISTANCE")
+                  values = {{"R", x[0]}, {"Pd", x[1]}};
+                else if (c.type == "CORONARY")
+                  values = {{"Ra1", x[0]},
+                            {"Ra2", x[1]},
+                            {"Rv1", x[2]},
+                            {"Ca", x[3]},
+                            {"Cc", x[4]},
+                            {"P_v", x[5]},
+                            {"t", c.pim_times},
+                            {"Pim", c.pim_values}};
+                else
+                  values = {{"P", x[0]}};
+                if (!c.pd_times.empty()) // svZeroDSolver's Pd(t): lists with t
+                  {
+                    values["Pd"] = c.pd_values;
+                    values["t"]  = c.pd_times;
+                    if (c.type == "RESISTANCE")
+                      values["R"] =
+                        std::vector<double>(c.pd_times.size(), x[0]);
+                  }
+                bcs.push_back({{"bc_name", v.outlet},
+                               {"bc_type", c.type},
+                               {"bc_values", values}});
               }
-            bcs.push_back({{"bc_name", v.outlet},
-                           {"bc_type", c.type},
-                           {"bc_values", values}});
           }
         vessel["vessel_id"]             = s;
         vessel["vessel_length"]         = v.length;
@@ -496,6 +503,11 @@ namespace kessel::network
                                    p.zerod_steps_per_cycle},
                                   {"output_all_cycles", false}};
     j["vessels"]               = vessels;
+    for (const auto &[s, cap] : networks)
+      {
+        const OutletCondition &c = outlet_condition(p, cap);
+        merge_outlet_network(j, s, cap, c.lpn_file, c.lpn_inlet);
+      }
     return j;
   }
 } // namespace kessel::network
