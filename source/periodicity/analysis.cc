@@ -98,8 +98,25 @@ namespace kessel::periodicity
             const CycleSamples P = partition.cycle(n, times, outlet.pressure);
             CycleSamples       periodic = Q;
             if (outlet.model.has_periodic_pressure())
-              periodic.values =
-                outlet.model.periodic_pressure(Q.times, Q.values);
+              try
+                {
+                  periodic.values =
+                    outlet.model.periodic_pressure(Q.times, Q.values);
+                }
+              catch (const std::exception &e)
+                {
+                  // A nonlinear network whose shooting fails: this outlet
+                  // is not analysed (a run until periodic goes on).
+                  if (outlet.model.is_linear())
+                    throw;
+                  std::fill(periodic.values.begin(),
+                            periodic.values.end(),
+                            not_available);
+                  if (result.not_analysed.empty())
+                    result.not_analysed =
+                      std::string("its periodic state was not found: ") +
+                      e.what();
+                }
             else
               std::fill(periodic.values.begin(),
                         periodic.values.end(),
