@@ -13,17 +13,19 @@ namespace kessel::initial
   /**
    * The star network of an outlet system, stepped the way a coupled 3D run
    * steps its outlets: every outlet k hangs on one node P_0 through a branch
-   * of resistance R_k (dyn s/cm^5) and inertance L_k (g/cm^4), the 3D
-   * model's share of the path from the inlet to cap k; the flows at each
+   * of resistance R_k (dyn s/cm^5), inertance L_k (g/cm^4) and a constant
+   * pressure drop, the 3D model's share of the path from the inlet to cap
+   * k; the flows at each
    * step's end follow from sum_k Q_k = Q(t), the recorded total outflow;
    * each outlet takes its exact step with its flow linear over the step.
    *
    * Why: OutletShooting's continuous star leaves the 3D branches out. On
-   * the coronary demo the small branches carry a 3D resistance of about a
-   * tenth of their Ra1, and the surrogate-Newton step then lands 1-2 % off
-   * the periodic state; a third cycle is needed. Fitting R_k, L_k to the cap
-   * flows of the cycle just run, and stepping with the run's time step,
-   * gives a cycle map close to the 3D run's own (doc/initial.md).
+   * the coronary demo the small branches carry a 3D resistance of several
+   * per cent of their Ra1, and the surrogate-Newton step then lands 1.3 %
+   * off the periodic state; a third cycle is needed. Fitting the branches
+   * to the cap flows of the cycle just run, and stepping with the run's
+   * time step, gives a cycle map close to the 3D run's own (0.5 % after
+   * the step; doc/initial.md).
    */
   class StarNetwork
   {
