@@ -295,8 +295,17 @@ namespace kessel::apps
     prm.declare_entry("Relative tolerance",
                       "1e-6",
                       dealii::Patterns::Double(0.),
-                      "Largest accepted max_i |result - reference| / "
-                      "max_i |reference| per column (dimensionless).");
+                      "Largest accepted error per column (dimensionless), "
+                      "measured by the Criterion.");
+    prm.declare_entry(
+      "Criterion",
+      "column maximum",
+      dealii::Patterns::Selection("column maximum|svZeroDSolver"),
+      "How a column's error is measured: 'column maximum' is "
+      "max_i |result - reference| / max_i |reference|; 'svZeroDSolver' is "
+      "svZeroDSolver's own test criterion max_i |result - reference| / "
+      "(1 + |reference|) (absolute and relative tolerance alike, values in "
+      "CGS units).");
     prm.leave_subsection();
   }
 
@@ -328,6 +337,7 @@ namespace kessel::apps
     reference_columns =
       dealii::Utilities::split_string_list(prm.get("Columns"));
     reference_tolerance = prm.get_double("Relative tolerance");
+    pointwise_criterion = prm.get("Criterion") == "svZeroDSolver";
     skipped_names = dealii::Utilities::split_string_list(prm.get("Skip names"));
     prm.leave_subsection();
   }
@@ -404,14 +414,17 @@ namespace kessel::apps
         << reference.n_rows() << " rows):\n";
     for (const auto &c : comparisons)
       {
-        const bool ok = c.relative_error <= reference_tolerance;
+        const double error =
+          pointwise_criterion ? c.pointwise_error : c.relative_error;
+        const bool ok = error <= reference_tolerance;
         pass          = pass && ok;
         std::ostringstream e;
-        e << std::scientific << std::setprecision(1) << c.relative_error;
+        e << std::scientific << std::setprecision(1) << error;
         log << "  " << std::left << std::setw(14) << c.column
-            << " max relative difference " << e.str()
-            << " <= " << reference_tolerance << ": " << (ok ? "PASS" : "FAIL")
-            << '\n';
+            << (pointwise_criterion ? " max |difference| / (1 + |reference|) " :
+                                      " max relative difference ")
+            << e.str() << " <= " << reference_tolerance << ": "
+            << (ok ? "PASS" : "FAIL") << '\n';
       }
     log << (pass ? "Verification passed\n" : "Verification FAILED\n");
     return pass ? 0 : 1;

@@ -219,6 +219,26 @@ namespace kessel::base
     for (std::size_t i = 0; i < result.n_rows(); ++i)
       rows_by_name[result.names[i]].push_back(i);
 
+    // svZeroDSolver's extra cycles (use_cycle_to_cycle_error) restart the
+    // time of its output at 0: such a reference's times are continued.
+    std::vector<double>                              times(reference_time);
+    std::map<std::string, std::pair<double, double>> last_and_offset;
+    for (std::size_t r = 0; r < reference.n_rows(); ++r)
+      {
+        if (std::isnan(times[r]))
+          continue;
+        auto it = last_and_offset.find(reference.names[r]);
+        if (it == last_and_offset.end())
+          it = last_and_offset
+                 .emplace(reference.names[r], std::make_pair(-1e300, 0.))
+                 .first;
+        auto &[last, offset] = it->second;
+        if (times[r] + offset < last - time_tolerance)
+          offset = last;
+        times[r] += offset;
+        last = times[r];
+      }
+
     std::vector<std::size_t> partner(reference.n_rows());
     for (std::size_t r = 0; r < reference.n_rows(); ++r)
       {
@@ -228,7 +248,7 @@ namespace kessel::base
                                        reference.names[r] +
                                        "', but the result has none."));
         const auto  &rows = it->second;
-        const double t    = reference_time[r];
+        const double t    = times[r];
         if (std::isnan(t))
           {
             // Mean-only output has no time: match the (single) row by name.
@@ -261,16 +281,18 @@ namespace kessel::base
       {
         const auto &a              = result.column(name);
         const auto &b              = reference.column(name);
-        double      max_difference = 0., max_reference = 0.;
+        double      max_difference = 0., max_reference = 0., pointwise = 0.;
         for (std::size_t r = 0; r < reference.n_rows(); ++r)
           {
-            max_difference =
-              std::max(max_difference, std::abs(a[partner[r]] - b[r]));
-            max_reference = std::max(max_reference, std::abs(b[r]));
+            const double d = std::abs(a[partner[r]] - b[r]);
+            max_difference = std::max(max_difference, d);
+            max_reference  = std::max(max_reference, std::abs(b[r]));
+            pointwise      = std::max(pointwise, d / (1. + std::abs(b[r])));
           }
         ColumnComparison c;
-        c.column     = name;
-        c.n_compared = reference.n_rows();
+        c.pointwise_error = pointwise;
+        c.column          = name;
+        c.n_compared      = reference.n_rows();
         c.relative_error =
           max_reference > 0. ? max_difference / max_reference : max_difference;
         comparisons.push_back(c);

@@ -81,4 +81,32 @@ namespace kessel::lumped
   {
     steady = steady_mode;
   }
+
+
+
+  void
+  Block::set_cardiac_period(const double)
+  {}
+
+
+
+  std::vector<std::pair<std::string, unsigned int>>
+  Block::foreign_variables() const
+  {
+    return {};
+  }
+
+
+
+  bool
+  Block::switches() const
+  {
+    return false;
+  }
+
+
+
+  void
+  Block::post_solve(dealii::Vector<double> &) const
+  {}
 } // namespace kessel::lumped

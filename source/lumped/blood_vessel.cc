@@ -82,4 +82,28 @@ namespace kessel::lumped
     a.linear_y(1, Q_out, -1.);
     a.linear_ydot(1, P_in, -capacitance);
   }
+
+
+
+  BloodVesselRC::BloodVesselRC(const std::string &name,
+                               const double       resistance,
+                               const double       capacitance)
+    : Block(name, "BloodVesselRC")
+    , resistance(resistance)
+    , capacitance(capacitance)
+  {}
+
+
+
+  void
+  BloodVesselRC::assemble(const double, LocalAssembler &a) const
+  {
+    constexpr unsigned int P_in = 0, Q_in = 1, P_out = 2, Q_out = 3;
+    a.linear_ydot(0, P_in, capacitance);
+    a.linear_y(0, P_in, 1. / resistance);
+    a.linear_y(0, Q_in, -1.);
+    a.linear_y(0, P_out, -1. / resistance);
+    a.linear_y(1, Q_in, 1.);
+    a.linear_y(1, Q_out, -1.);
+  }
 } // namespace kessel::lumped

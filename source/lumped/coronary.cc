@@ -1,7 +1,31 @@
+#include <deal.II/base/numbers.h>
+
 #include <kessel/lumped/coronary.h>
+
+#include <cmath>
 
 namespace kessel::lumped
 {
+  double
+  CoronaryBC::Parameters::Ram_at(const double time, const double period) const
+  {
+    if (!variable_Ram)
+      return Ram;
+    const auto      &v  = *variable_Ram;
+    const double     t  = std::fmod(time, period);
+    constexpr double pi = dealii::numbers::PI;
+    const double     e  = t <= v.T_vc ?
+                            0.5 * (1. - std::cos(pi * t / v.T_vc)) :
+                            (t <= v.T_vc + v.T_vr ?
+                               0.5 * (1. + std::cos(pi * (t - v.T_vc) / v.T_vr)) :
+                               0.);
+    const double     root =
+      std::sqrt(v.minimum) + (std::sqrt(v.maximum) - std::sqrt(v.minimum)) * e;
+    return root * root;
+  }
+
+
+
   CoronaryBC::CoronaryBC(const std::string &name, const Parameters &parameters)
     : BoundaryCondition(name, "CORONARY")
     , parameters(parameters)
@@ -34,7 +58,7 @@ namespace kessel::lumped
     const double P_Ca  = local_y[P] - p.Ra * local_y[Q];
     const double dP_Ca = local_ydot[P] - p.Ra * local_ydot[Q];
     const double Q_am  = local_y[Q] - p.Ca * dP_Ca;
-    P_Cim_0            = P_Ca - p.Ram * Q_am;
+    P_Cim_0            = P_Ca - p.Ram_at(0., period) * Q_am;
     Pim_0              = evaluate(p.Pim, time);
   }
 
@@ -49,11 +73,12 @@ namespace kessel::lumped
       {
         a.linear_y(0, V_im, 1.);
         a.linear_y(1, P, -1.);
-        a.linear_y(1, Q, p.Ra + p.Ram + p.Rv);
+        a.linear_y(1, Q, p.Ra + p.Ram_at(0., period) + p.Rv);
         a.residual(1, p.Pv);
         return;
       }
     const double Pim = evaluate(p.Pim, time);
+    const double Ram = p.Ram_at(time, period);
     a.linear_y(0, Q, p.Cim * p.Rv);
     a.linear_y(0, V_im, -1.);
     a.linear_ydot(0, P, -p.Ca * p.Cim * p.Rv);
@@ -63,11 +88,19 @@ namespace kessel::lumped
 
     a.linear_y(1, P, p.Cim * p.Rv);
     a.linear_y(1, Q, -p.Cim * p.Rv * p.Ra);
-    a.linear_y(1, V_im, -(p.Rv + p.Ram));
-    a.linear_ydot(1, V_im, -p.Cim * p.Rv * p.Ram);
+    a.linear_y(1, V_im, -(p.Rv + Ram));
+    a.linear_ydot(1, V_im, -p.Cim * p.Rv * Ram);
     a.residual(1,
-               p.Ram * p.Cim * p.Pv -
-                 p.Cim * (p.Rv + p.Ram) * (Pim + P_Cim_0 - Pim_0));
+               Ram * p.Cim * p.Pv -
+                 p.Cim * (p.Rv + Ram) * (Pim + P_Cim_0 - Pim_0));
+  }
+
+
+
+  void
+  CoronaryBC::set_cardiac_period(const double T)
+  {
+    period = T;
   }
 
 

@@ -14,6 +14,20 @@ namespace kessel::lumped
 
 
 
+  bool
+  DAESystem::reference_iteration() const
+  {
+    return false;
+  }
+
+
+
+  void
+  DAESystem::post_solve(dealii::Vector<double> &) const
+  {}
+
+
+
   const dealii::SparsityPattern &
   DAESystem::sparsity_pattern() const
   {

@@ -49,6 +49,7 @@ namespace kessel::lumped
     direct_solver.set_structure(system.structure());
     const unsigned int n = system.n_unknowns();
     y_af.reinit(n);
+    y_next.reinit(n);
     ydot_am.reinit(n);
     residual.reinit(n);
   }
@@ -106,9 +107,15 @@ namespace kessel::lumped
     // y_{n+1} = y_n + dt ydot_n (the gamma relation holds); its residual is
     // O(dt^2) for smooth solutions, which saves Newton iterations compared
     // with svZeroDSolver's y_{n+1} = y_n. The converged step is the same.
-    ydot_am = state.ydot;
-    y_af    = state.y;
-    y_af.add(alpha_f * dt, state.ydot);
+    const bool reference = system.reference_iteration();
+    ydot_am              = state.ydot;
+    y_af                 = state.y;
+    if (reference)
+      // svZeroDSolver's predictor y_{n+1} = y_n (the Newton path decides
+      // on which side of a valve switch the step ends).
+      ydot_am *= 1. - alpha_m / gamma;
+    else
+      y_af.add(alpha_f * dt, state.ydot);
 
     const double time_af = time + alpha_f * dt;
     old_state            = state;
@@ -158,7 +165,7 @@ namespace kessel::lumped
                        "absolute_tolerance, or reduce the time step.";
             AssertThrow(false, dealii::ExcMessage(message.str()));
           }
-        if (!factorized ||
+        if (!factorized || reference ||
             (iteration > 0 && residual_norm > 0.1 * previous_norm))
           {
             system.assemble(
@@ -168,6 +175,17 @@ namespace kessel::lumped
             ++factorization_count;
           }
         direct_solver.solve(residual); // residual := J^{-1} R
+        if (reference)
+          {
+            // svZeroDSolver's post_solve acts on the iterate y_{n+1}
+            // before the update.
+            y_next = state.y;
+            y_next.add(1. / alpha_f, y_af);
+            y_next.add(-1. / alpha_f, state.y);
+            system.post_solve(y_next);
+            y_af.equ(1. - alpha_f, state.y);
+            y_af.add(alpha_f, y_next);
+          }
         // The unknown is ydot_{n+1}; its increment moves both levels.
         ydot_am.add(-alpha_m, residual);
         y_af.add(-c_y, residual);

@@ -15,9 +15,11 @@ namespace kessel::lumped
       }
     for (const auto &block : network.blocks())
       {
-        const auto         internal = block->internal_variable_names();
-        const unsigned int offset =
-          block->variables.size() - block->n_internal_variables();
+        const auto internal = block->internal_variable_names();
+        // Internal variables follow the connections' (and precede any
+        // foreign ones, Block::foreign_variables()).
+        const unsigned int offset = 2 * (block->inlet_connections.size() +
+                                         block->outlet_connections.size());
         for (unsigned int i = 0; i < internal.size(); ++i)
           names.emplace_back(internal[i] + ":" + block->name(),
                              block->variables[offset + i]);

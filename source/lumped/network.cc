@@ -111,6 +111,19 @@ namespace kessel::lumped
     // system is square by construction once every connection is joined.
     Assert(n_equation == n_dofs, dealii::ExcInternalError());
 
+    // Variables of other blocks (after all are numbered).
+    for (const auto &block : block_list)
+      for (const auto &[other, local] : block->foreign_variables())
+        {
+          const Block *source = find_block(other);
+          AssertThrow(source != nullptr && local < source->variables.size(),
+                      dealii::ExcMessage("0D block '" + block->name() +
+                                         "' refers to the block '" + other +
+                                         "', which the network does not "
+                                         "have."));
+          block->variables.push_back(source->variables[local]);
+        }
+
     // Every equation of a block may depend on every variable of the block;
     // most do not. Stored zeros mislead the direct solver's ordering (its
     // transversal picks structurally present but numerically zero entries,
@@ -128,23 +141,34 @@ namespace kessel::lumped
     dealii::Vector<double>       y(n_dofs), ydot(n_dofs), residual(n_dofs);
     std::mt19937                 random(2021);
     std::uniform_real_distribution<double> uniform(0.5, 1.5);
-    for (unsigned int i = 0; i < n_dofs; ++i)
-      {
-        y[i]    = uniform(random) * (i % 2 == 0 ? 1. : -1.);
-        ydot[i] = uniform(random);
-      }
-    dealii::DynamicSparsityPattern &dsp = matrix_structure;
+    dealii::DynamicSparsityPattern        &dsp = matrix_structure;
     dsp.reinit(n_dofs, n_dofs);
-    for (const bool steady : {false, true})
+    // Switching blocks (valves) drop terms in some states: they are probed
+    // at several states, so that each switch is seen open at least once
+    // (a quarter of random states closes a heart valve; eight miss it with
+    // probability 2e-5).
+    const unsigned int n_probes = reference_iteration() ? 8 : 1;
+    for (unsigned int probe_state = 0; probe_state < n_probes; ++probe_state)
       {
-        set_steady(steady);
-        for (const double coefficient_ydot : {0., 1.})
+        for (unsigned int i = 0; i < n_dofs; ++i)
           {
-            assemble(0.1234, y, ydot, residual, &probe, 1., coefficient_ydot);
-            for (unsigned int i = 0; i < n_dofs; ++i)
-              for (auto it = probe.begin(i); it != probe.end(i); ++it)
-                if (it->value() != 0.)
-                  dsp.add(i, it->column());
+            y[i]    = uniform(random) * (probe_state == 0 ?
+                                           (i % 2 == 0 ? 1. : -1.) :
+                                           (uniform(random) < 1. ? 1. : -1.));
+            ydot[i] = uniform(random);
+          }
+        for (const bool steady : {false, true})
+          {
+            set_steady(steady);
+            for (const double coefficient_ydot : {0., 1.})
+              {
+                assemble(
+                  0.1234, y, ydot, residual, &probe, 1., coefficient_ydot);
+                for (unsigned int i = 0; i < n_dofs; ++i)
+                  for (auto it = probe.begin(i); it != probe.end(i); ++it)
+                    if (it->value() != 0.)
+                      dsp.add(i, it->column());
+              }
           }
       }
     set_steady(false);
@@ -246,5 +270,25 @@ namespace kessel::lumped
   {
     for (auto &block : block_list)
       block->set_steady(steady);
+  }
+
+
+
+  bool
+  Network::reference_iteration() const
+  {
+    for (const auto &block : block_list)
+      if (block->switches())
+        return true;
+    return false;
+  }
+
+
+
+  void
+  Network::post_solve(dealii::Vector<double> &y) const
+  {
+    for (const auto &block : block_list)
+      block->post_solve(y);
   }
 } // namespace kessel::lumped

@@ -2,6 +2,7 @@
 
 #include <kessel/lumped/simulator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -36,11 +37,9 @@ namespace kessel::lumped
           else if (name.rfind("flow:", 0) == 0)
             set("flow_all");
         }
-      for (const auto &[key, value] : values)
-        AssertThrow(used.count(key) != 0 || key == "pressure_all" ||
-                      key == "flow_all",
-                    dealii::ExcMessage(what + " names the unknown '" + key +
-                                       "', which the model does not have."));
+      // Names the model does not have are ignored, as svZeroDSolver does
+      // (the reader warns about them).
+      (void)what;
     }
   } // namespace
 
@@ -136,10 +135,49 @@ namespace kessel::lumped
     // results always hold the last completed cycle, whether the run ends as
     // planned or early (cycle_callback).
     const unsigned int steps_per_cycle = N - 1;
-    const unsigned int n_steps         = steps_per_cycle * results.n_cycles + 1;
-    Results            cycle;
-    Results           &target = p.output_all_cycles ? results : cycle;
-    auto               store  = [&](const unsigned int i) {
+    unsigned int       n_steps         = steps_per_cycle * results.n_cycles + 1;
+
+    // svZeroDSolver's use_cycle_to_cycle_error without RCR outlets: after
+    // the planned cycles, more cycles until the cycle means of flow and
+    // pressure at every vessel cap (a vessel end with a boundary condition;
+    // the inlet if both) change by at most the given fraction.
+    std::vector<std::pair<unsigned int, unsigned int>> caps;
+    bool                                               extend = false;
+    if (p.use_cycle_to_cycle_error && results.n_cycles >= 2)
+      {
+        extend = true;
+        for (const auto &b : model.boundaries)
+          extend = extend && !b.rcr;
+        for (const auto &v : model.vessels)
+          for (const bool inlet : {true, false})
+            {
+              const unsigned int c =
+                inlet ? v.inlet_connection : v.outlet_connection;
+              const bool capped =
+                std::any_of(model.boundaries.begin(),
+                            model.boundaries.end(),
+                            [&](const Model::Boundary &b) {
+                              return b.connection == c && b.is_outlet != inlet;
+                            });
+              if (capped)
+                {
+                  caps.emplace_back(network.flow_index(c),
+                                    network.pressure_index(c));
+                  break;
+                }
+            }
+      }
+    std::vector<double> cap_sums(2 * caps.size()), cap_means;
+    auto                add_caps = [&]() {
+      for (unsigned int k = 0; k < caps.size(); ++k)
+        {
+          cap_sums[2 * k] += state.y[caps[k].first];
+          cap_sums[2 * k + 1] += state.y[caps[k].second];
+        }
+    };
+    Results  cycle;
+    Results &target = p.output_all_cycles ? results : cycle;
+    auto     store  = [&](const unsigned int i) {
       target.times.push_back(dt * i);
       target.y.push_back(state.y);
       target.ydot.push_back(state.ydot);
@@ -173,6 +211,7 @@ namespace kessel::lumped
         if (step_callback)
           step_callback(0., state);
       }
+    add_caps();
     for (unsigned int i = first; i < n_steps; ++i)
       {
         const unsigned int iterations = integrator.step(state, dt * (i - 1));
@@ -183,6 +222,35 @@ namespace kessel::lumped
         if (step_callback)
           step_callback(dt * i, state);
         const bool cycle_end = (i % steps_per_cycle == 0);
+        if (extend)
+          {
+            add_caps();
+            if (cycle_end)
+              {
+                std::vector<double> means = cap_sums;
+                for (double &m : means)
+                  m /= N;
+                bool converged = !cap_means.empty();
+                for (unsigned int k = 0; converged && k < means.size(); ++k)
+                  converged = std::abs(means[k] - cap_means[k]) <=
+                              p.cycle_to_cycle_percent_error / 100. *
+                                std::abs(cap_means[k]);
+                if (i + 1 == n_steps && !converged)
+                  {
+                    AssertThrow(results.n_cycles <
+                                  p.number_of_cardiac_cycles + 1000,
+                                dealii::ExcMessage(
+                                  "use_cycle_to_cycle_error: the cycle means "
+                                  "at the vessel caps still change after "
+                                  "1000 extra cycles."));
+                    n_steps += steps_per_cycle;
+                    ++results.n_cycles;
+                  }
+                cap_means = means;
+                std::fill(cap_sums.begin(), cap_sums.end(), 0.);
+                add_caps();
+              }
+          }
         if (++counter == p.output_interval ||
             (cycle_end && !p.output_all_cycles))
           {

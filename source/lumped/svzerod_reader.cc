@@ -5,6 +5,7 @@
 #include <kessel/lumped/coronary.h>
 #include <kessel/lumped/junctions.h>
 #include <kessel/lumped/svzerod_reader.h>
+#include <kessel/lumped/svzerod_reader_internal.h>
 #include <kessel/lumped/valve.h>
 
 #include <nlohmann/json.hpp>
@@ -16,98 +17,8 @@
 
 namespace kessel::lumped
 {
-  namespace
+  namespace internal
   {
-    using json = nlohmann::json;
-
-    /// Collects what the reader needs while it builds a model.
-    class Reader
-    {
-    public:
-      Reader(const std::string &source, Model &model)
-        : source(source)
-        , model(model)
-      {}
-
-      void
-      read(const json &root);
-
-    private:
-      [[noreturn]] void
-      fail(const std::string &message) const
-      {
-        AssertThrow(false, dealii::ExcMessage(source + ": " + message));
-        std::abort();
-      }
-
-      void
-      warn(const std::string &message)
-      {
-        model.warnings.push_back(source + ": " + message);
-      }
-
-      /// Warns about keys of @p object that are in neither list.
-      void
-      check_keys(const json                  &object,
-                 const std::string           &where,
-                 const std::set<std::string> &used,
-                 const std::set<std::string> &ignored);
-
-      double
-      number(const json                 &object,
-             const std::string          &key,
-             const std::string          &where,
-             const std::optional<double> default_value = {}) const;
-
-      base::TimeSeries
-      table(const json        &values,
-            const std::string &key,
-            const std::string &where);
-
-      void
-      read_simulation_parameters(const json &p);
-      void
-      read_vessels(const json &vessels);
-      void
-      read_boundary_conditions(const json &bcs);
-      void
-      read_junctions(const json &junctions);
-      void
-      read_valves(const json &valves);
-      void
-      connect(const std::string &upstream, const std::string &downstream);
-
-      const std::string source;
-      Model            &model;
-
-      // Blocks in creation order with the connections they touch.
-      struct PendingBlock
-      {
-        std::unique_ptr<Block>    block;
-        std::vector<unsigned int> inlets, outlets;
-      };
-      std::vector<PendingBlock>                                  pending;
-      std::map<std::string, std::size_t>                         pending_index;
-      std::map<long, std::string>                                vessel_by_id;
-      std::map<std::string, std::pair<std::string, std::string>> vessel_bcs;
-      std::optional<std::pair<double, std::string>>              period;
-      std::set<std::string>                                      warned_keys;
-
-      void
-      add(std::unique_ptr<Block> block)
-      {
-        const std::string name = block->name();
-        if (pending_index.count(name) != 0)
-          fail("two blocks are called '" + name +
-               "'; vessel, boundary condition, junction and valve names "
-               "must be unique.");
-        pending_index[name] = pending.size();
-        pending.push_back({std::move(block), {}, {}});
-      }
-    };
-
-
-
     void
     Reader::check_keys(const json                  &object,
                        const std::string           &where,
@@ -296,33 +207,51 @@ namespace kessel::lumped
           const std::string where = "vessel '" + name + "'";
           const std::string type =
             v.value("zero_d_element_type", std::string("BloodVessel"));
-          if (type != "BloodVessel" && type != "BloodVesselCRL")
+          if (type != "BloodVessel" && type != "BloodVesselCRL" &&
+              type != "BloodVesselRC" && type != "ChamberSphere")
             fail(where + ": unknown zero_d_element_type '" + type +
-                 "' (Kessel knows BloodVessel and BloodVesselCRL).");
+                 "' (Kessel knows BloodVessel, BloodVesselCRL, "
+                 "BloodVesselRC and ChamberSphere).");
           if (!v.contains("zero_d_element_values"))
             fail(where + " needs 'zero_d_element_values'.");
           const json &values = v.at("zero_d_element_values");
-          for (const auto &item : values.items())
-            if (item.key().rfind('_', 0) != 0 &&
-                std::set<std::string>{
-                  "R_poiseuille", "C", "L", "stenosis_coefficient"}
-                    .count(item.key()) == 0)
-              fail(where + ": unknown parameter '" + item.key() +
-                   "' (BloodVessel takes R_poiseuille, C, L, "
-                   "stenosis_coefficient).");
-          const double R = number(values, "R_poiseuille", where);
-          const double C = number(values, "C", where, 0.);
-          const double L = number(values, "L", where, 0.);
-          const double S = number(values, "stenosis_coefficient", where, 0.);
-          // Negative stenosis coefficients occur in fitted models (pressure
-          // recovery); svZeroDSolver runs them, so Kessel does too.
-          if (R < 0. || C < 0. || L < 0.)
-            fail(where + ": R_poiseuille (dyn s/cm^5), C (cm^5/dyn) and L "
-                         "(dyn s^2/cm^5) must not be negative.");
-          if (type == "BloodVessel")
-            add(std::make_unique<BloodVessel>(name, R, C, L, S));
+          if (type == "ChamberSphere")
+            add(read_chamber_sphere(name, values, where));
+          else if (type == "BloodVesselRC")
+            {
+              check_keys(values, where, {"Rpd", "Cp"}, {});
+              const double R = number(values, "Rpd", where);
+              const double C = number(values, "Cp", where);
+              if (R <= 0. || C < 0.)
+                fail(where + ": Rpd > 0 (dyn s/cm^5) and Cp >= 0 (cm^5/dyn) "
+                             "are required.");
+              add(std::make_unique<BloodVesselRC>(name, R, C));
+            }
           else
-            add(std::make_unique<BloodVesselCRL>(name, R, C, L, S));
+            {
+              for (const auto &item : values.items())
+                if (item.key().rfind('_', 0) != 0 &&
+                    std::set<std::string>{
+                      "R_poiseuille", "C", "L", "stenosis_coefficient"}
+                        .count(item.key()) == 0)
+                  fail(where + ": unknown parameter '" + item.key() +
+                       "' (BloodVessel takes R_poiseuille, C, L, "
+                       "stenosis_coefficient).");
+              const double R = number(values, "R_poiseuille", where);
+              const double C = number(values, "C", where, 0.);
+              const double L = number(values, "L", where, 0.);
+              const double S =
+                number(values, "stenosis_coefficient", where, 0.);
+              // Negative stenosis coefficients occur in fitted models (pressure
+              // recovery); svZeroDSolver runs them, so Kessel does too.
+              if (R < 0. || C < 0. || L < 0.)
+                fail(where + ": R_poiseuille (dyn s/cm^5), C (cm^5/dyn) and L "
+                             "(dyn s^2/cm^5) must not be negative.");
+              if (type == "BloodVessel")
+                add(std::make_unique<BloodVessel>(name, R, C, L, S));
+              else
+                add(std::make_unique<BloodVesselCRL>(name, R, C, L, S));
+            }
           if (v.contains("vessel_id"))
             {
               if (!v.at("vessel_id").is_number_integer())
@@ -447,10 +376,12 @@ namespace kessel::lumped
                 fail(where + ": closed-loop coronaries are not supported.");
               keys.insert("closed_loop_outlet");
             }
-          else
+          else if (!read_special_boundary(type, name, values, where, keys))
             fail(where + ": unknown bc_type '" + type +
                  "' (Kessel knows FLOW, PRESSURE, RESISTANCE, RCR, "
-                 "CORONARY).");
+                 "CORONARY, CORONARY_VAR_RES, ClosedLoopRCR, "
+                 "ClosedLoopCoronaryLeft, ClosedLoopCoronaryRight).");
+          bc_types[name] = type;
           check_keys(values, where, keys, {});
           check_keys(bc, where, {"bc_name", "bc_type", "bc_values"}, {});
           model.boundaries.push_back(boundary);
@@ -462,124 +393,26 @@ namespace kessel::lumped
     void
     Reader::connect(const std::string &upstream, const std::string &downstream)
     {
-      for (const std::string &n : {upstream, downstream})
-        if (pending_index.count(n) == 0)
-          fail("'" + n + "' is named in a connection but is not defined.");
-      const unsigned int c = model.network.add_connection(
-        "connection " + upstream + " -> " + downstream);
-      model.connection_names.push_back(upstream + ":" + downstream);
-      pending[pending_index[upstream]].outlets.push_back(c);
-      pending[pending_index[downstream]].inlets.push_back(c);
+      // Made once all blocks are known (valves and junctions may name
+      // chambers, which come last), in svZeroDSolver's order.
+      connections.emplace_back(upstream, downstream);
     }
 
 
 
     void
-    Reader::read_junctions(const json &junctions)
+    Reader::make_connections()
     {
-      if (!junctions.is_array())
-        fail("'junctions' must be a list.");
-      for (const auto &j : junctions)
+      for (const auto &[upstream, downstream] : connections)
         {
-          const std::string name = j.value("junction_name", std::string());
-          if (name.empty())
-            fail("a junction without a 'junction_name'.");
-          const std::string where = "junction '" + name + "'";
-          const std::string type =
-            j.value("junction_type", std::string("NORMAL_JUNCTION"));
-          const json values =
-            j.contains("junction_values") ? j.at("junction_values") : json{};
-          auto list = [&](const std::string &key) {
-            if (!values.contains(key) || !values.at(key).is_array())
-              fail(where + " needs the list '" + key + "' in junction_values.");
-            return values.at(key).get<std::vector<double>>();
-          };
-          if (type == "NORMAL_JUNCTION" || type == "internal_junction")
-            add(std::make_unique<Junction>(name));
-          else if (type == "resistive_junction")
-            {
-              std::vector<double> R;
-              if (values.contains("R") && values.at("R").is_number())
-                R = {values.at("R").get<double>()};
-              else
-                R = list("R");
-              add(std::make_unique<ResistiveJunction>(name, R));
-            }
-          else if (type == "BloodVesselJunction")
-            add(std::make_unique<BloodVesselJunction>(
-              name,
-              list("R_poiseuille"),
-              list("L"),
-              list("stenosis_coefficient")));
-          else
-            fail(where + ": unknown junction_type '" + type +
-                 "' (Kessel knows NORMAL_JUNCTION, resistive_junction, "
-                 "BloodVesselJunction).");
-
-          auto blocks = [&](const std::string &by_id,
-                            const std::string &by_name) {
-            std::vector<std::string> names;
-            if (j.contains(by_id))
-              for (const auto &id : j.at(by_id))
-                {
-                  if (!id.is_number_integer() ||
-                      vessel_by_id.count(id.get<long>()) == 0)
-                    fail(where + ": '" + by_id + "' names vessel_id " +
-                         id.dump() + ", which no vessel has.");
-                  names.push_back(vessel_by_id.at(id.get<long>()));
-                }
-            else if (j.contains(by_name))
-              names = j.at(by_name).get<std::vector<std::string>>();
-            else
-              fail(where + " needs '" + by_id + "' (or '" + by_name + "').");
-            return names;
-          };
-          for (const auto &v : blocks("inlet_vessels", "inlet_blocks"))
-            connect(v, name);
-          for (const auto &v : blocks("outlet_vessels", "outlet_blocks"))
-            connect(name, v);
-          check_keys(j,
-                     where,
-                     {"junction_name",
-                      "junction_type",
-                      "junction_values",
-                      "inlet_vessels",
-                      "outlet_vessels",
-                      "inlet_blocks",
-                      "outlet_blocks"},
-                     {});
-        }
-    }
-
-
-
-    void
-    Reader::read_valves(const json &valves)
-    {
-      if (!valves.is_array())
-        fail("'valves' must be a list.");
-      for (const auto &v : valves)
-        {
-          const std::string name  = v.value("name", std::string());
-          const std::string where = "valve '" + name + "'";
-          const std::string type  = v.value("type", std::string());
-          if (type != "ValveTanh")
-            fail(where + ": unknown valve type '" + type +
-                 "' (Kessel knows ValveTanh).");
-          if (!v.contains("params"))
-            fail(where + " needs 'params'.");
-          const json &p = v.at("params");
-          add(std::make_unique<ValveTanh>(name,
-                                          number(p, "Rmin", where),
-                                          number(p, "Rmax", where),
-                                          number(p, "Steepness", where)));
-          check_keys(
-            p,
-            where,
-            {"Rmin", "Rmax", "Steepness", "upstream_block", "downstream_block"},
-            {});
-          connect(p.value("upstream_block", std::string()), name);
-          connect(name, p.value("downstream_block", std::string()));
+          for (const std::string &n : {upstream, downstream})
+            if (pending_index.count(n) == 0)
+              fail("'" + n + "' is named in a connection but is not defined.");
+          const unsigned int c = model.network.add_connection(
+            "connection " + upstream + " -> " + downstream);
+          model.connection_names.push_back(upstream + ":" + downstream);
+          pending[pending_index[upstream]].outlets.push_back(c);
+          pending[pending_index[downstream]].inlets.push_back(c);
         }
     }
 
@@ -590,18 +423,20 @@ namespace kessel::lumped
     {
       if (!root.is_object())
         fail("the input must be a JSON object.");
-      for (const std::string key : {"closed_loop_blocks",
-                                    "chambers",
-                                    "external_solver_coupling_blocks"})
-        if (root.contains(key))
-          fail("'" + key + "' is not supported by Kessel's 0D solver.");
+      if (root.contains("calibration_parameters"))
+        fail("this is an input of svZeroDSolver's calibrator "
+             "(calibration_parameters, y, dy: measured states to fit the "
+             "parameters to), not a simulation; Kessel's 0D solver runs "
+             "simulations only (svZeroDSolver's svzerodcalibrator fits).");
       if (!root.contains("simulation_parameters"))
         fail("'simulation_parameters' is missing.");
       if (!root.contains("boundary_conditions"))
         fail("'boundary_conditions' is missing.");
       read_simulation_parameters(root.at("simulation_parameters"));
+      if (root.contains("closed_loop_blocks"))
+        read_heart_parameters(root.at("closed_loop_blocks"));
       read_vessels(root.value("vessels", json::array()));
-      const std::size_t n_vessels = pending.size();
+      n_vessels = pending.size();
       read_boundary_conditions(root.at("boundary_conditions"));
 
       // Vessel boundary conditions, in vessel order: inlet BC -> vessel,
@@ -632,17 +467,22 @@ namespace kessel::lumped
           if (!outlet.empty())
             connect(vessel, outlet);
         }
+      read_coupling_blocks(
+        root.value("external_solver_coupling_blocks", json::array()));
+      read_junctions(root.value("junctions", json::array()));
+      read_closed_loop_blocks(root.value("closed_loop_blocks", json::array()));
+      read_valves(root.value("valves", json::array()));
+      read_chambers(root.value("chambers", json::array()));
+      make_connections();
       for (auto &b : model.boundaries)
         {
-          if (bc_user.count(b.name) == 0)
-            fail("the boundary condition '" + b.name +
-                 "' is not attached to any vessel.");
           const auto &p = pending[pending_index[b.name]];
-          b.is_outlet   = !p.inlets.empty();
-          b.connection  = b.is_outlet ? p.inlets[0] : p.outlets[0];
+          if (p.inlets.empty() && p.outlets.empty())
+            fail("the boundary condition '" + b.name +
+                 "' is not attached to any vessel or block.");
+          b.is_outlet  = !p.inlets.empty();
+          b.connection = b.is_outlet ? p.inlets[0] : p.outlets[0];
         }
-      read_junctions(root.value("junctions", json::array()));
-      read_valves(root.value("valves", json::array()));
 
       // Each vessel has exactly one inlet and one outlet.
       for (std::size_t i = 0; i < n_vessels; ++i)
@@ -667,18 +507,29 @@ namespace kessel::lumped
           model.vessels.push_back({name, p.inlets[0], p.outlets[0]});
         }
 
-      for (auto &p : pending)
-        model.network.add_block(std::move(p.block), p.inlets, p.outlets);
-      model.network.finalize();
-
-      // The cardiac period: from the tables, cardiac_period, or 1 s.
+      // The cardiac period: from the tables, the heart, cardiac_period, or
+      // 1 s; svZeroDSolver refuses any two that differ, and so does Kessel.
       const double given = model.parameters.cardiac_period;
       if (period && given > 0. &&
           std::abs(period->first - given) > 1e-10 * given)
         fail("cardiac_period = " + std::to_string(given) +
              " s disagrees with " + period->second + ", whose table spans " +
              std::to_string(period->first) + " s.");
-      model.period = period ? period->first : (given > 0. ? given : 1.);
+      if (heart_period > 0. && given > 0. &&
+          std::abs(heart_period - given) > 1e-10 * given)
+        fail("cardiac_period = " + std::to_string(given) +
+             " s disagrees with the ClosedLoopHeartAndPulmonary's "
+             "cardiac_cycle_period = " +
+             std::to_string(heart_period) + " s.");
+      model.period = current_period();
+      for (auto &p : pending)
+        if (p.block)
+          p.block->set_cardiac_period(model.period);
+
+      for (auto &p : pending)
+        model.network.add_block(std::move(p.block), p.inlets, p.outlets);
+      model.network.finalize();
+
 
       for (const auto &[key, target] :
            {std::make_pair("initial_condition", &model.initial_values),
@@ -691,6 +542,19 @@ namespace kessel::lumped
                      "' must be a number.");
               (*target)[item.key()] = item.value().get<double>();
             }
+      {
+        std::set<std::string> names;
+        for (const auto &[name, index] : model.named_unknowns())
+          names.insert(name);
+        for (const auto *values :
+             {&model.initial_values, &model.initial_derivatives})
+          for (const auto &[key, value] : *values)
+            if (names.count(key) == 0 && key != "pressure_all" &&
+                key != "flow_all")
+              warn("initial_condition names the unknown '" + key +
+                   "', which the model does not have; it is ignored (as "
+                   "svZeroDSolver ignores it).");
+      }
       check_keys(root,
                  "input",
                  {"simulation_parameters",
@@ -698,24 +562,27 @@ namespace kessel::lumped
                   "junctions",
                   "boundary_conditions",
                   "valves",
+                  "chambers",
+                  "closed_loop_blocks",
+                  "external_solver_coupling_blocks",
                   "initial_condition",
                   "initial_condition_d"},
                  {"description"});
     }
-  } // namespace
+  } // namespace internal
 
 
 
   std::unique_ptr<Model>
   parse_svzerod_json(const std::string &text, const std::string &source)
   {
-    const json root  = base::parse_json(text, source);
-    auto       model = std::make_unique<Model>();
+    const internal::json root  = base::parse_json(text, source);
+    auto                 model = std::make_unique<Model>();
     try
       {
-        Reader(source, *model).read(root);
+        internal::Reader(source, *model).read(root);
       }
-    catch (const json::exception &e)
+    catch (const internal::json::exception &e)
       {
         // Type errors deep in the tree (a string where a list belongs).
         AssertThrow(false, dealii::ExcMessage(source + ": " + e.what()));

@@ -100,9 +100,19 @@ main()
     {"missing time points",
      "{\"simulation_parameters\": {\"number_of_cardiac_cycles\": 2}, "
      "\"boundary_conditions\": []}"},
-    {"unsupported closed loop",
-     "{\"closed_loop_blocks\": [], " + parameters +
-       ", \"boundary_conditions\": []}"},
+    {"unknown closed-loop block",
+     "{\"closed_loop_blocks\": [{\"closed_loop_type\": \"Heart2\"}], " +
+       parameters + ", \"boundary_conditions\": []}"},
+    {"closed-loop coronary without a heart",
+     model(inflow + R"(, {"bc_name": "OUT", "bc_type": "ClosedLoopCoronaryLeft",
+             "bc_values": {"Ra": 1.0, "Ram": 1.0, "Rv": 1.0, "Ca": 1e-5,
+                           "Cim": 1e-5}})",
+           good_vessel)},
+    {"chamber without activation",
+     "{\"chambers\": [{\"name\": \"LV\", \"type\": "
+     "\"LinearElastanceChamber\", \"values\": {\"Emax\": 1.0, "
+     "\"Epass\": 1.0, \"Vrest\": 1.0}}], " +
+       parameters + ", \"boundary_conditions\": []}"},
   };
 
   for (const auto &[title, text] : cases)

@@ -49,6 +49,8 @@ namespace kessel::apps
     std::vector<std::string> reference_columns;
     std::vector<std::string> skipped_names;
     double                   reference_tolerance = 1e-6;
+    /// svZeroDSolver's pointwise criterion instead of the column maximum.
+    bool pointwise_criterion = false;
   };
 
   /**

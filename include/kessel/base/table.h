@@ -53,8 +53,12 @@ namespace kessel::base
   {
     std::string column;
     /// max_i |result_i - reference_i| / max_i |reference_i|.
-    double      relative_error = 0.;
-    std::size_t n_compared     = 0;
+    double relative_error = 0.;
+    /// max_i |result_i - reference_i| / (1 + |reference_i|): svZeroDSolver's
+    /// own test criterion (|d| <= tol + tol |reference| at every entry), with
+    /// the reference in CGS units.
+    double      pointwise_error = 0.;
+    std::size_t n_compared      = 0;
   };
 
   /**

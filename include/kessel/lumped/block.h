@@ -7,6 +7,7 @@
 #include <kessel/base/time_series.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kessel::lumped
@@ -159,6 +160,37 @@ namespace kessel::lumped
     /// transient one.
     void
     set_steady(const bool steady);
+
+    /// The cardiac period T in s, once the reader knows it (blocks whose
+    /// equations follow the cycle: chambers, variable resistances).
+    virtual void
+    set_cardiac_period(const double period);
+
+    /**
+     * Variables of other blocks that this block's equations use, as
+     * (block name, local variable index of that block): the heart's
+     * ventricular pressure in a closed-loop coronary. Network::finalize
+     * appends their global indices to #variables, after the block's own.
+     */
+    virtual std::vector<std::pair<std::string, unsigned int>>
+    foreign_variables() const;
+
+    /**
+     * True for blocks whose equations switch with the state without a
+     * derivative (svZeroDSolver's valve states). Which side of a switch a
+     * step ends on depends on the Newton iterates, so networks with such
+     * blocks iterate exactly as svZeroDSolver does (its predictor, a fresh
+     * Newton matrix in every iteration, post_solve()).
+     */
+    virtual bool
+    switches() const;
+
+    /**
+     * svZeroDSolver's post-solve adjustment of the iterate y_{n+1} (global
+     * vector) after each Newton solve: closed valves' flows set to zero.
+     */
+    virtual void
+    post_solve(dealii::Vector<double> &y) const;
 
     /// Global indices, set by the Network.
     std::vector<unsigned int> variables;

@@ -50,6 +50,26 @@ namespace kessel::lumped
 
     const double resistance, capacitance, inductance, stenosis_coefficient;
   };
+
+
+
+  /**
+   * svZeroDSolver's BloodVesselRC (the pulmonary bed of the decomposed
+   * closed loop): Cp dP_in/dt + (P_in - P_out) / Rpd - Q_in = 0,
+   * Q_in = Q_out; Rpd in dyn s/cm^5, Cp in cm^5/dyn.
+   */
+  class BloodVesselRC : public Block
+  {
+  public:
+    BloodVesselRC(const std::string &name,
+                  const double       resistance,
+                  const double       capacitance);
+
+    void
+    assemble(const double time, LocalAssembler &a) const override;
+
+    const double resistance, capacitance;
+  };
 } // namespace kessel::lumped
 
 #endif

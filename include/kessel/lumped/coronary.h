@@ -4,6 +4,8 @@
 #include <kessel/base/time_series.h>
 #include <kessel/lumped/boundary_conditions.h>
 
+#include <optional>
+
 namespace kessel::lumped
 {
   /**
@@ -22,6 +24,22 @@ namespace kessel::lumped
     {
       double           Ra = 0., Ram = 0., Rv = 0., Ca = 0., Cim = 0., Pv = 0.;
       base::TimeSeries Pim;
+
+      /**
+       * svZeroDSolver's CORONARY_VAR_RES: the microvascular resistance
+       * varies over the cycle, sqrt(Ram) = sqrt(min) + (sqrt(max) -
+       * sqrt(min)) e(t) with e rising as a half cosine over T_vc (s) from
+       * the cycle's start and falling over T_vr (s). Ram then is unused.
+       */
+      struct VariableResistance
+      {
+        double minimum = 0., maximum = 0., T_vc = 0., T_vr = 0.;
+      };
+      std::optional<VariableResistance> variable_Ram;
+
+      /// Ram at @p time (s) of a cycle of @p period (s), in dyn s/cm^5.
+      double
+      Ram_at(const double time, const double period) const;
     };
 
     CoronaryBC(const std::string &name, const Parameters &parameters);
@@ -43,11 +61,15 @@ namespace kessel::lumped
     std::vector<const base::TimeSeries *>
     time_tables() const override;
 
+    void
+    set_cardiac_period(const double period) override;
+
     const Parameters parameters;
 
   private:
     double Pim_0   = 0.;
     double P_Cim_0 = 0.;
+    double period  = 1.;
   };
 } // namespace kessel::lumped
 

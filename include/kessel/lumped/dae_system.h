@@ -76,6 +76,18 @@ namespace kessel::lumped
     virtual void
     end_step(const State &new_state, const double time);
 
+    /**
+     * True if the integrator must iterate exactly as svZeroDSolver does
+     * (Block::switches()): its predictor, a fresh Newton matrix in every
+     * iteration and post_solve() after each solve.
+     */
+    virtual bool
+    reference_iteration() const;
+
+    /// Adjusts the iterate y_{n+1} after a Newton solve (Block::post_solve).
+    virtual void
+    post_solve(dealii::Vector<double> &y) const;
+
   protected:
     /// Derived classes fill matrix_structure and then call this.
     void

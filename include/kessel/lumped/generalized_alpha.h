@@ -96,7 +96,7 @@ namespace kessel::lumped
     double                       increment_tolerance = 0.;
     unsigned int                 factorization_count = 0;
     base::SparseDirectKLU        direct_solver;
-    dealii::Vector<double>       y_af, ydot_am, residual;
+    dealii::Vector<double>       y_af, ydot_am, residual, y_next;
     /// The state at t_n of the step being taken (StepInfo points to it).
     State old_state;
   };

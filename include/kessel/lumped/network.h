@@ -94,6 +94,13 @@ namespace kessel::lumped
     void
     set_steady(const bool steady);
 
+    /// True if a block switches (Block::switches()).
+    bool
+    reference_iteration() const override;
+
+    void
+    post_solve(dealii::Vector<double> &y) const override;
+
 
   private:
     std::vector<std::string>            connection_names;
