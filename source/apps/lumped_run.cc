@@ -10,6 +10,7 @@
 #include <kessel/lumped/output.h>
 #include <kessel/lumped/simulator.h>
 #include <kessel/lumped/svzerod_reader.h>
+#include <kessel/periodicity/closed_loop.h>
 #include <kessel/periodicity/monitor.h>
 #include <kessel/periodicity/report.h>
 
@@ -111,9 +112,15 @@ namespace kessel::apps
             names.push_back(b.name);
           }
       std::optional<periodicity::Monitor> monitor;
+      // A closed loop has no outlet with a prescribed inflow: its periodic
+      // state is the whole loop's limit cycle.
+      std::optional<periodicity::ClosedLoopMonitor> loop;
       if (until_periodic)
         {
-          monitor.emplace(outlets, model.period, tolerance);
+          if (lumped::is_closed_loop(model))
+            loop.emplace(model, tolerance);
+          else
+            monitor.emplace(outlets, model.period, tolerance);
           model.parameters.number_of_cardiac_cycles = maximum_cycles;
           model.parameters.use_cycle_to_cycle_error = false;
         }
@@ -184,11 +191,14 @@ namespace kessel::apps
         start,
         until_periodic ?
           std::function<bool(unsigned int, const lumped::State &)>(
-            [&](unsigned int, const lumped::State &) {
-              return !monitor->cycle_completed();
+            [&](unsigned int, const lumped::State &state) {
+              return loop ? !loop->cycle_completed(state) :
+                            !monitor->cycle_completed();
             }) :
           std::function<bool(unsigned int, const lumped::State &)>(),
         [&](const double t, const lumped::State &state) {
+          if (loop)
+            loop->add_state(state);
           if (!monitor)
             return;
           for (std::size_t i = 0; i < connections.size(); ++i)
@@ -203,6 +213,25 @@ namespace kessel::apps
           checkpoint,
         resumed ? &resumed->snapshot : nullptr,
         due);
+      if (loop)
+        {
+          loop->print_report(log);
+          if (!checkpoint_directory.empty())
+            {
+              base::AtomicFile file(checkpoint_directory +
+                                    "/closed_loop_periodicity.csv");
+              loop->write_csv(file.stream());
+              file.commit();
+            }
+          if (loop->converged())
+            log << "Periodic after " << results.n_cycles
+                << " cardiac cycles (distance to the limit cycle <= "
+                << tolerance << ")\n";
+          else
+            log << "Not periodic after the maximum of " << maximum_cycles
+                << " cardiac cycles\n";
+          return results;
+        }
       if (!monitor)
         return results;
       analysis = std::make_unique<periodicity::Analysis>(monitor->analysis());
@@ -247,7 +276,10 @@ namespace kessel::apps
                       dealii::Patterns::Bool(),
                       "Run cycle by cycle until every RCR outlet's asymptotic "
                       "error (and flow cyclic error) is below the periodicity "
-                      "tolerance, instead of a fixed number of cycles.");
+                      "tolerance, instead of a fixed number of cycles. A "
+                      "closed loop (no prescribed inflow) runs until its "
+                      "distance to the loop's limit cycle (found by shooting "
+                      "after the first cycle) is below the tolerance.");
     prm.declare_entry("Periodicity tolerance",
                       "0.01",
                       dealii::Patterns::Double(0., 1.),

@@ -1,10 +1,10 @@
 #include <deal.II/base/exceptions.h>
-#include <deal.II/lac/lapack_full_matrix.h>
 
 #include <kessel/lumped/boundary_conditions.h>
 #include <kessel/lumped/generalized_alpha.h>
 #include <kessel/lumped/linear_network.h>
 #include <kessel/lumped/network_shooting.h>
+#include <kessel/lumped/shooting.h>
 #include <kessel/lumped/svzerod_reader.h>
 
 #include <algorithm>
@@ -145,101 +145,22 @@ namespace kessel::lumped
         }
       return end;
     };
-    const auto size_of = [&](const dealii::Vector<double> &z,
-                             const unsigned int            first) {
-      double m = 0.;
-      for (unsigned int j = first; j < first + n; ++j)
-        m = std::max(m, std::abs(z[j]));
-      return m;
-    };
-    // |Phi(z) - z| on y, relative to |y|.
-    const auto error = [&](const dealii::Vector<double> &z,
-                           const dealii::Vector<double> &end) {
-      double d = 0.;
-      for (unsigned int j = 0; j < n; ++j)
-        d = std::max(d, std::abs(end[j] - z[j]));
-      return d / std::max(size_of(z, 0), 1e-300);
-    };
-
     dealii::Vector<double> z(2 * n);
     for (unsigned int j = 0; j < n; ++j)
       z[j] = rest.y[j];
-    z                                  = cycle(z, nullptr);
-    dealii::Vector<double>     end     = cycle(z, nullptr);
-    double                     current = error(z, end);
-    dealii::FullMatrix<double> J(2 * n, 2 * n);
-    // J = dPhi/dz at z by forward differences.
-    const auto monodromy = [&]() {
-      const double y_scale = std::max(size_of(z, 0), 1.),
-                   d_scale = std::max(size_of(z, n), 1.);
-      for (unsigned int c = 0; c < 2 * n; ++c)
-        {
-          dealii::Vector<double> shifted = z;
-          const double           h =
-            1e-7 * (std::abs(z[c]) + (c < n ? y_scale : d_scale));
-          shifted[c] += h;
-          const auto e = cycle(shifted, nullptr);
-          for (unsigned int r = 0; r < 2 * n; ++r)
-            J(r, c) = (e[r] - end[r]) / h;
-        }
-    };
-    Cycle        result;
-    const double tolerance = 1e-10;
-    for (; current > tolerance && result.iterations < 20; ++result.iterations)
-      {
-        monodromy();
-        // (J - I) dz = -(Phi(z) - z), least squares through the SVD (the
-        // algebraic directions are not all independent).
-        dealii::LAPACKFullMatrix<double> A(2 * n, 2 * n);
-        for (unsigned int r = 0; r < 2 * n; ++r)
-          for (unsigned int c = 0; c < 2 * n; ++c)
-            A(r, c) = J(r, c) - (r == c ? 1. : 0.);
-        A.compute_inverse_svd(1e-13);
-        dealii::Vector<double> F(2 * n), dz(2 * n);
-        for (unsigned int r = 0; r < 2 * n; ++r)
-          F[r] = end[r] - z[r];
-        A.vmult(dz, F);
-        // Damped: halve the step until the error falls.
-        bool accepted = false;
-        for (double lambda = 1.; lambda > 1e-3 && !accepted; lambda /= 2.)
-          {
-            dealii::Vector<double> trial = z;
-            trial.add(-lambda, dz);
-            const auto   e  = cycle(trial, nullptr);
-            const double et = error(trial, e);
-            if (et < current)
-              {
-                z        = trial;
-                end      = e;
-                current  = et;
-                accepted = true;
-              }
-          }
-        if (!accepted)
-          break;
-      }
-    {
-      std::ostringstream message;
-      message << filename << ": shooting to the network's periodic state "
-              << "under the recorded flow did not converge (" << current
-              << " after " << result.iterations
-              << " Newton iterations; a network without a stable limit "
-                 "cycle?).";
-      AssertThrow(current <= tolerance, dealii::ExcMessage(message.str()));
-    }
-    result.residual = current;
-    cycle(z, &result.pressure);
-
-    // The Floquet multipliers at the cycle (J from the last iteration, or
-    // a fresh one if the first guess was periodic already).
-    if (result.iterations == 0)
-      monodromy();
-    dealii::LAPACKFullMatrix<double> M(2 * n, 2 * n);
-    M = J;
-    M.compute_eigenvalues();
-    for (unsigned int i = 0; i < 2 * n; ++i)
-      result.multipliers.push_back(std::abs(M.eigenvalue(i)));
-    std::sort(result.multipliers.rbegin(), result.multipliers.rend());
+    z = cycle(z, nullptr);
+    const ShootingResult shot =
+      shoot([&](const dealii::Vector<double> &x) { return cycle(x, nullptr); },
+            z,
+            n,
+            1e-10,
+            20,
+            filename + " (under the recorded outlet flow)");
+    Cycle result;
+    result.iterations  = shot.iterations;
+    result.residual    = shot.residual;
+    result.multipliers = shot.multipliers;
+    cycle(shot.z, &result.pressure);
     last_time_constants.clear();
     for (const double mu : result.multipliers)
       if (mu > 1e-12 && mu < 1.)
