@@ -3,10 +3,6 @@
 #include <kessel/coupling/lumped_network.h>
 #include <kessel/lumped/boundary_conditions.h>
 
-#include <iomanip>
-#include <istream>
-#include <limits>
-#include <ostream>
 
 namespace kessel::coupling
 {
@@ -180,13 +176,7 @@ namespace kessel::coupling
   void
   LumpedNetworkCoupling::save(std::ostream &out) const
   {
-    out << std::setprecision(std::numeric_limits<double>::max_digits10)
-        << current.y.size();
-    for (const double v : current.y)
-      out << ' ' << v;
-    for (const double v : current.ydot)
-      out << ' ' << v;
-    out << '\n';
+    write_network_state(out, current);
   }
 
 
@@ -194,16 +184,7 @@ namespace kessel::coupling
   void
   LumpedNetworkCoupling::load(std::istream &in)
   {
-    unsigned int n = 0;
-    in >> n;
-    AssertThrow(in && n == current.y.size(),
-                dealii::ExcMessage("The checkpoint's network state does not "
-                                   "belong to this 0D network."));
-    for (auto &v : current.y)
-      in >> v;
-    for (auto &v : current.ydot)
-      in >> v;
-    AssertThrow(!in.fail(), dealii::ExcMessage("Bad 0D network state."));
+    read_network_state(in, current);
     integrator.reset();
   }
 } // namespace kessel::coupling

@@ -186,7 +186,7 @@ namespace kessel::coupling
 
 
   void
-  LumpedOutlet::save(std::ostream &out) const
+  write_network_state(std::ostream &out, const lumped::State &state)
   {
     out << std::setprecision(std::numeric_limits<double>::max_digits10)
         << state.y.size();
@@ -200,18 +200,34 @@ namespace kessel::coupling
 
 
   void
-  LumpedOutlet::load(std::istream &in)
+  read_network_state(std::istream &in, lumped::State &state)
   {
     unsigned int n = 0;
     in >> n;
     AssertThrow(in && n == state.y.size(),
-                dealii::ExcMessage("The checkpoint's outlet state does not "
-                                   "belong to this 0D network."));
+                dealii::ExcMessage("The checkpoint's 0D network state does "
+                                   "not belong to this 0D network."));
     for (auto &v : state.y)
       in >> v;
     for (auto &v : state.ydot)
       in >> v;
     AssertThrow(!in.fail(), dealii::ExcMessage("Bad 0D network state."));
+  }
+
+
+
+  void
+  LumpedOutlet::save(std::ostream &out) const
+  {
+    write_network_state(out, state);
+  }
+
+
+
+  void
+  LumpedOutlet::load(std::istream &in)
+  {
+    read_network_state(in, state);
     // The same Newton iterates as the run that wrote the checkpoint.
     integrator.reset();
   }

@@ -35,6 +35,18 @@ namespace kessel::coupling
 
 
 
+  /// A 0D network's state (y, ydot) as text, at full precision, for
+  /// checkpoints.
+  void
+  write_network_state(std::ostream &out, const lumped::State &state);
+
+  /// Reads what write_network_state() wrote into @p state, whose size must
+  /// match (else the checkpoint belongs to another network).
+  void
+  read_network_state(std::istream &in, lumped::State &state);
+
+
+
   /**
    * Any 0D network as an outlet, linear or not (valves, stenosis terms):
    * the coupled model's outlet flow drives the network's CoupledFlow block,
