@@ -167,6 +167,8 @@ namespace kessel::lumped
                 }
             }
       }
+    // Without vessel caps svZeroDSolver's criterion holds at once.
+    extend = extend && !caps.empty();
     std::vector<double> cap_sums(2 * caps.size()), cap_means;
     auto                add_caps = [&]() {
       for (unsigned int k = 0; k < caps.size(); ++k)
