@@ -2,6 +2,7 @@
 
 #include <kessel/base/text_file.h>
 #include <kessel/lumped/blood_vessel.h>
+#include <kessel/lumped/boundary_conditions.h>
 #include <kessel/lumped/coronary.h>
 #include <kessel/lumped/junctions.h>
 #include <kessel/lumped/svzerod_reader.h>
@@ -505,6 +506,31 @@ namespace kessel::lumped
           // svZeroDSolver's newest code leaves BloodVesselCRL out of the
           // vessel-based CSV; its reference results (and Kessel) keep it.
           model.vessels.push_back({name, p.inlets[0], p.outlets[0]});
+        }
+      // Every other block's equations need its connections: a boundary
+      // condition one, a valve, chamber, heart or closed-loop condition an
+      // inlet and an outlet (a closed_loop_outlet without a heart has none).
+      for (std::size_t i = n_vessels; i < pending.size(); ++i)
+        {
+          const auto  &p     = pending[i];
+          const Block *block = p.block.get();
+          if (dynamic_cast<const Junction *>(block) != nullptr ||
+              dynamic_cast<const ResistiveJunction *>(block) != nullptr ||
+              dynamic_cast<const BloodVesselJunction *>(block) != nullptr)
+            continue;
+          const bool one_port =
+            dynamic_cast<const BoundaryCondition *>(block) != nullptr;
+          const bool joined = one_port ?
+                                p.inlets.size() + p.outlets.size() == 1 :
+                                p.inlets.size() == 1 && p.outlets.size() == 1;
+          if (!joined)
+            fail("the " + block->type() + " '" + block->name() + "' has " +
+                 std::to_string(p.inlets.size()) + " upstream and " +
+                 std::to_string(p.outlets.size()) +
+                 " downstream connections; it needs " +
+                 (one_port ? "one in all." :
+                             "one of each (a closed_loop_outlet needs a "
+                             "ClosedLoopHeartAndPulmonary to return to)."));
         }
 
       // The cardiac period: from the tables, the heart, cardiac_period, or

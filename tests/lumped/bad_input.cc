@@ -108,6 +108,11 @@ main()
              "bc_values": {"Ra": 1.0, "Ram": 1.0, "Rv": 1.0, "Ca": 1e-5,
                            "Cim": 1e-5}})",
            good_vessel)},
+    {"closed-loop RCR without a heart",
+     model(inflow + R"(, {"bc_name": "OUT", "bc_type": "ClosedLoopRCR",
+             "bc_values": {"Rp": 1.0, "C": 1e-4, "Rd": 10.0,
+                           "closed_loop_outlet": true}})",
+           good_vessel)},
     {"chamber without activation",
      "{\"chambers\": [{\"name\": \"LV\", \"type\": "
      "\"LinearElastanceChamber\", \"values\": {\"Emax\": 1.0, "
