@@ -35,33 +35,11 @@ namespace kessel::coupling
           network.replace_block(std::make_unique<CoupledFlow>(face))));
       }
 
-    const unsigned int n = network.n_unknowns();
-    current.y.reinit(n);
-    current.ydot.reinit(n);
-    for (const auto &[name, index] : network_model->named_unknowns())
-      {
-        const auto it = network_model->initial_values.find(name);
-        if (it != network_model->initial_values.end())
-          current.y[index] = it->second;
-      }
     for (auto *s : sources)
       s->set_step(0., 1., 0., 0.);
-    if (network_model->parameters.steady_initial)
-      {
-        network.set_steady(true);
-        const double             h = network_model->period / 10.;
-        lumped::GeneralizedAlpha steady(
-          network,
-          h,
-          network_model->parameters.rho_infinity,
-          network_model->parameters.absolute_tolerance,
-          30);
-        for (unsigned int i = 0; i < 31; ++i)
-          steady.step(current, h * i);
-        network.set_steady(false);
-        current.ydot = 0.;
-      }
-    network.initialize(0., current.y, current.ydot);
+    current =
+      coupling_start_state(*network_model,
+                           network_model->parameters.absolute_tolerance);
     step_flow_start.assign(faces.size(), 0.);
   }
 

@@ -88,31 +88,44 @@ namespace kessel::coupling
     source = &dynamic_cast<CoupledFlow &>(
       network->replace_block(std::make_unique<CoupledFlow>(
         lumped::outlet_network_inlet(*model, inlet, "the 0D network"))));
-    const unsigned int n = network->n_unknowns();
+    names.assign(network->n_unknowns(), "");
+    for (const auto &[name, index] : model->named_unknowns())
+      names[index] = name;
+    source->set_step(0., 1., 0., 0.);
+    state = coupling_start_state(*model, 1e-10);
+  }
+
+
+
+  lumped::State
+  coupling_start_state(lumped::Model &model, const double tolerance)
+  {
+    lumped::Network   &network = model.network;
+    const unsigned int n       = network.n_unknowns();
+    lumped::State      state;
     state.y.reinit(n);
     state.ydot.reinit(n);
-    names.assign(n, "");
-    for (const auto &[name, index] : model->named_unknowns())
+    for (const auto &[name, index] : model.named_unknowns())
       {
-        names[index]  = name;
-        const auto it = model->initial_values.find(name);
-        if (it != model->initial_values.end())
+        const auto it = model.initial_values.find(name);
+        if (it != model.initial_values.end())
           state.y[index] = it->second;
       }
     // At rest: as svZeroDSolver's steady start (unless the file turns it
     // off), the steady network at zero flow with its tables at their means.
-    source->set_step(0., 1., 0., 0.);
-    if (model->parameters.steady_initial)
+    if (model.parameters.steady_initial)
       {
-        network->set_steady(true);
-        const double             h = model->period / 10.;
-        lumped::GeneralizedAlpha steady(*network, h, rho_infinity, 1e-10, 30);
+        network.set_steady(true);
+        const double             h = model.period / 10.;
+        lumped::GeneralizedAlpha steady(
+          network, h, model.parameters.rho_infinity, tolerance, 30);
         for (unsigned int i = 0; i < 31; ++i)
           steady.step(state, h * i);
-        network->set_steady(false);
+        network.set_steady(false);
         state.ydot = 0.;
       }
-    network->initialize(0., state.y, state.ydot);
+    network.initialize(0., state.y, state.ydot);
+    return state;
   }
 
 

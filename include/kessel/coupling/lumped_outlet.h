@@ -35,6 +35,16 @@ namespace kessel::coupling
 
 
 
+  /**
+   * The start state of @p model's network for coupling: its initial values
+   * (zero where none are given), made steady (31 steps of T/10, Newton to
+   * @p tolerance) if the file's steady_initial is on, then handed to the
+   * blocks (Network::initialize). The coupled flow sources must be set to
+   * zero flow before.
+   */
+  lumped::State
+  coupling_start_state(lumped::Model &model, const double tolerance);
+
   /// A 0D network's state (y, ydot) as text, at full precision, for
   /// checkpoints.
   void
