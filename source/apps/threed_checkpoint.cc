@@ -4,6 +4,7 @@
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/checkpoint_file.h>
 #include <kessel/base/mpi_session.h>
+#include <kessel/coupling/lumped_network.h>
 
 #include <cctype>
 #include <fstream>
@@ -139,6 +140,15 @@ namespace kessel::apps
                                        faces.at(id).name + "'."));
         std::istringstream in(s->second);
         model->load(in);
+      }
+    if (simulation.network)
+      {
+        const auto s = checkpoint.outlets.find(closed_loop_key);
+        AssertThrow(s != checkpoint.outlets.end(),
+                    dealii::ExcMessage("Resume: the checkpoint has no state "
+                                       "of the closed loop's 0D network."));
+        std::istringstream in(s->second);
+        simulation.network->load(in);
       }
     log << "Resuming from " << file << ": step " << checkpoint.solver.step
         << ", t = " << checkpoint.solver.time << " s (written on "

@@ -27,8 +27,8 @@ namespace kessel::apps
     states.open(directory + "/outlet_states.csv");
     states << "time";
     for (const auto &[name, model] : state_models)
-      for (const auto &[state, value] : model->states())
-        states << ',' << state << '_' << name;
+      for (const auto &[state, value] : model())
+        states << ',' << state << (name.empty() ? "" : "_" + name);
     states << '\n' << std::setprecision(12);
   }
 
@@ -57,7 +57,7 @@ namespace kessel::apps
         row.push_back(p[k]);
       }
     for (const auto &[name, model] : state_models)
-      for (const auto &[state, value] : model->states())
+      for (const auto &[state, value] : model())
         row.push_back(value);
     return row;
   }

@@ -2,6 +2,7 @@
 // parse_parameters): read once, into the run's members.
 #include <kessel/apps/threed_run.h>
 #include <kessel/base/atomic_file.h>
+#include <kessel/lumped/svzerod_reader.h>
 #include <kessel/network/outlet_conditions.h>
 
 namespace kessel::apps
@@ -92,6 +93,26 @@ namespace kessel::apps
                       dealii::Patterns::Integer(0, 200),
                       "Harmonics kept in the Fourier series.");
     prm.leave_subsection();
+    prm.enter_subsection("Closed loop");
+    prm.declare_entry(
+      "Network file",
+      "",
+      dealii::Patterns::Anything(),
+      "An svZeroDSolver network in CGS (dyn/cm^2, cm^3, s) that closes "
+      "several caps at once, the 3D model a part of its loop: a heart whose "
+      "outflow feeds the inlet, beds that take the outlets' flows and "
+      "return them to the heart (doc/threed.md). Each closed cap is one of "
+      "its external_solver_coupling_blocks (type FLOW; location outlet for "
+      "flow into the 3D model, inlet for flow out of it). Relative to the "
+      "parameter file; empty: no closed loop.");
+    prm.declare_entry(
+      "Coupled faces",
+      "",
+      dealii::Patterns::Anything(),
+      "The caps the network closes and their coupling blocks: `cap: BLOCK; "
+      "cap: BLOCK`. A closed inlet takes no inflow File (the heart drives "
+      "it); caps not listed keep their Outlet conditions.");
+    prm.leave_subsection();
     declare_initial_parameters(prm);
     declare_checkpoint_parameters(prm);
     prm.enter_subsection("Output");
@@ -147,6 +168,28 @@ namespace kessel::apps
     fourier = prm.get("Interpolation") == "fourier" || profile == "womersley";
     fourier_modes = prm.get_integer("Fourier modes");
     prm.leave_subsection();
+    prm.enter_subsection("Closed loop");
+    closed_loop_file = prm.get("Network file");
+    if (!closed_loop_file.empty())
+      closed_loop_file = base::resolve_path(closed_loop_file, directory);
+    closed_loop_faces.clear();
+    for (const auto &entry :
+         dealii::Utilities::split_string_list(prm.get("Coupled faces"), ';'))
+      {
+        const auto parts = dealii::Utilities::split_string_list(entry, ':');
+        AssertThrow(parts.size() == 2 && !parts[0].empty() && !parts[1].empty(),
+                    dealii::ExcMessage(
+                      "Navier-Stokes/Closed loop: `" + entry +
+                      "` in Coupled faces is not `cap: BLOCK`."));
+        closed_loop_faces.emplace_back(parts[0], parts[1]);
+      }
+    if (!closed_loop_file.empty())
+      closed_loop_period = lumped::read_svzerod_json(closed_loop_file)->period;
+    AssertThrow(closed_loop_file.empty() == closed_loop_faces.empty(),
+                dealii::ExcMessage(
+                  "Navier-Stokes/Closed loop: a Network file needs its "
+                  "Coupled faces, and Coupled faces need a Network file."));
+    prm.leave_subsection();
     parse_initial_parameters(prm, directory);
     parse_checkpoint_parameters(prm);
     prm.enter_subsection("Output");
@@ -154,5 +197,15 @@ namespace kessel::apps
     write_mesh_complete = prm.get_bool("Mesh-complete");
     prm.leave_subsection();
     prm.leave_subsection();
+  }
+
+
+
+  double
+  ThreeDRun::period() const
+  {
+    if (!closed_loop_file.empty())
+      return closed_loop_period;
+    return inflow_table.is_constant() ? 0. : inflow_table.period();
   }
 } // namespace kessel::apps

@@ -2,6 +2,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
 
+#include <kessel/apps/closed_loop_watch.h>
 #include <kessel/apps/periodic_watch.h>
 #include <kessel/apps/threed_checkpoint.h>
 #include <kessel/apps/threed_history.h>
@@ -12,7 +13,9 @@
 #include <kessel/base/interrupt.h>
 #include <kessel/base/mpi_session.h>
 #include <kessel/base/run_info.h>
+#include <kessel/base/text_file.h>
 #include <kessel/coupling/linear_outlet.h>
+#include <kessel/coupling/lumped_network.h>
 #include <kessel/coupling/lumped_outlet.h>
 #include <kessel/lumped/svzerod_reader.h>
 #include <kessel/network/vessel_network.h>
@@ -26,6 +29,7 @@
 #include <fstream>
 #include <iomanip>
 #include <optional>
+#include <set>
 #include <sstream>
 
 namespace kessel::apps
@@ -78,10 +82,12 @@ namespace kessel::apps
     const auto  &faces    = simulation->mesh.serial.faces;
     unsigned int inlet_id = dealii::numbers::invalid_unsigned_int;
     std::string  cap_list;
+    std::map<std::string, unsigned int> cap_ids;
     for (const auto &[id, info] : faces)
       if (info.type == network::FaceType::cap)
         {
           cap_list += " " + info.name;
+          cap_ids[info.name] = id;
           if (info.name == inlet_name)
             inlet_id = id;
         }
@@ -90,45 +96,74 @@ namespace kessel::apps
                   "Navier-Stokes: the inlet '" + inlet_name +
                   "' is not a cap of the mesh (caps:" + cap_list + ")."));
 
-    const base::TimeSeries &table = inflow_table;
-    // Outward-normal convention inside the solver: inflow is negative.
-    std::vector<double> values = table.values();
-    for (double &v : values)
-      v = inflow_positive_into_model ? -v : v;
-    const base::TimeSeries outward =
-      table.is_constant() ?
-        base::TimeSeries(values[0]) :
-        base::TimeSeries(table.times(), values, inflow_file);
-    const threed::FlowWaveform waveform(outward, fourier, fourier_modes);
-    auto                       profile_function =
-      std::make_shared<threed::InflowProfile>(simulation->mesh.serial,
-                                              inlet_id,
-                                              threed::profile_type_from_name(
-                                                profile),
-                                              waveform,
-                                              flow.density,
-                                              flow.viscosity);
-
     simulation->solver =
       std::make_unique<threed::NavierStokes>(simulation->mesh, flow, log);
-    auto &solver = *simulation->solver;
-    solver.set_inlet(inlet_id, profile_function);
+    auto &solver         = *simulation->solver;
     simulation->inlet_id = inlet_id;
-    simulation->inflow   = profile_function;
+
+    // A closed loop: its network closes the caps mapped to it.
+    std::set<unsigned int> closed;
+    if (!closed_loop_file.empty())
+      {
+        std::vector<std::string>  blocks;
+        std::vector<unsigned int> ids;
+        for (const auto &[cap, block] : closed_loop_faces)
+          {
+            const auto c = cap_ids.find(cap);
+            AssertThrow(c != cap_ids.end(),
+                        dealii::ExcMessage(
+                          "Navier-Stokes/Closed loop: '" + cap +
+                          "' in Coupled faces is not a cap of the mesh (caps:" +
+                          cap_list + ")."));
+            blocks.push_back(block);
+            ids.push_back(c->second);
+            closed.insert(c->second);
+          }
+        auto model = lumped::read_svzerod_json(closed_loop_file);
+        for (const auto &warning : model->warnings)
+          log << "Closed loop: " << warning << '\n';
+        simulation->network =
+          std::make_shared<coupling::LumpedNetworkCoupling>(std::move(model),
+                                                            blocks);
+        solver.set_network(simulation->network, ids);
+      }
+
+    if (!closed.count(inlet_id))
+      {
+        const base::TimeSeries &table = inflow_table;
+        // Outward-normal convention inside the solver: inflow is negative.
+        std::vector<double> values = table.values();
+        for (double &v : values)
+          v = inflow_positive_into_model ? -v : v;
+        const base::TimeSeries outward =
+          table.is_constant() ?
+            base::TimeSeries(values[0]) :
+            base::TimeSeries(table.times(), values, inflow_file);
+        const threed::FlowWaveform waveform(outward, fourier, fourier_modes);
+        auto profile_function = std::make_shared<threed::InflowProfile>(
+          simulation->mesh.serial,
+          inlet_id,
+          threed::profile_type_from_name(profile),
+          waveform,
+          flow.density,
+          flow.viscosity);
+        solver.set_inlet(inlet_id, profile_function);
+        simulation->inflow = profile_function;
+      }
     std::vector<std::string> outlet_caps;
     for (const auto &[id, info] : faces)
-      if (info.type == network::FaceType::cap && id != inlet_id)
+      if (info.type == network::FaceType::cap && id != inlet_id &&
+          !closed.count(id))
         outlet_caps.push_back(info.name);
     network::check_outlet_conditions(outlet_conditions,
                                      outlet_caps,
                                      "the 3D mesh (inlet " + inlet_name + ")");
     for (const auto &[id, info] : faces)
-      if (info.type == network::FaceType::cap && id != inlet_id)
+      if (info.type == network::FaceType::cap && id != inlet_id &&
+          !closed.count(id))
         {
           simulation->outlets[id] =
-            outlet_model(outlet_conditions.at(info.name),
-                         inflow_table.is_constant() ? 0. :
-                                                      inflow_table.period());
+            outlet_model(outlet_conditions.at(info.name), period());
           solver.set_outlet(id, simulation->outlets[id]);
         }
     solver.setup();
@@ -184,9 +219,48 @@ namespace kessel::apps
     std::map<std::string, coupling::OutletModel *> models;
     for (const auto &[id, model] : simulation->outlets)
       models[simulation->mesh.serial.faces.at(id).name] = model.get();
-    std::optional<PeriodicWatch> watch;
-    unsigned int                 total_steps = n_steps;
-    if (until_periodic)
+    std::optional<PeriodicWatch>   watch;
+    std::optional<ClosedLoopWatch> loop_watch;
+    unsigned int                   total_steps = n_steps;
+    AssertThrow(!simulation->network || initial_condition == "zero",
+                dealii::ExcMessage(
+                  "Navier-Stokes: a closed loop starts from rest (Initial "
+                  "condition = zero); the " +
+                  initial_condition + " start needs a prescribed inflow."));
+    if (until_periodic && simulation->network)
+      {
+        ClosedLoopWatch::Settings settings;
+        settings.period         = period();
+        settings.time_step      = flow.time_step;
+        settings.tolerance      = periodicity_tolerance;
+        settings.maximum_cycles = maximum_cycles;
+        settings.acceleration   = outlet_acceleration == "surrogate-newton";
+        // The network's states follow the caps' Q, p and the other outlet
+        // models' states in the history rows.
+        std::size_t state_column = 1 + 2 * solver.cap_names().size();
+        std::vector<std::string>  blocks;
+        std::vector<unsigned int> caps;
+        for (const auto &[cap, block] : closed_loop_faces)
+          {
+            blocks.push_back(block);
+            const auto &names = solver.cap_names();
+            caps.push_back(std::find(names.begin(), names.end(), cap) -
+                           names.begin());
+          }
+        for (const auto &name : solver.cap_names())
+          if (const auto m = models.find(name); m != models.end())
+            state_column += m->second->states().size();
+        loop_watch.emplace(settings,
+                           base::read_text_file(closed_loop_file,
+                                                "closed-loop network"),
+                           blocks,
+                           caps,
+                           *simulation->network,
+                           state_column,
+                           print);
+        total_steps = maximum_cycles * loop_watch->steps_per_cycle();
+      }
+    else if (until_periodic)
       {
         AssertThrow(!inflow_file.empty(),
                     dealii::ExcMessage("Navier-Stokes: Run until periodic "
@@ -201,7 +275,10 @@ namespace kessel::apps
           settings, solver.cap_names(), outlet_conditions, models, print);
         total_steps = maximum_cycles * watch->steps_per_cycle();
       }
-    const unsigned int steps_per_cycle = watch ? watch->steps_per_cycle() : 0;
+    const unsigned int steps_per_cycle = watch ? watch->steps_per_cycle() :
+                                         loop_watch ?
+                                                 loop_watch->steps_per_cycle() :
+                                                 0;
 
     dealii::Timer stage;
     // A resumed run takes its state from the newest checkpoint; otherwise
@@ -246,7 +323,13 @@ namespace kessel::apps
     for (const auto &name : solver.cap_names())
       if (const auto m = models.find(name);
           m != models.end() && !m->second->states().empty())
-        state_models.emplace_back(name, m->second);
+        state_models.emplace_back(name, [model = m->second]() {
+          return model->states();
+        });
+    // A closed loop's network: every unknown by svZeroDSolver's name.
+    if (const auto network = simulation->network)
+      state_models.emplace_back("",
+                                [network]() { return network->named_state(); });
     ThreeDHistory history(root,
                           output_directory,
                           solver.cap_names(),
@@ -264,6 +347,8 @@ namespace kessel::apps
       history.write(row);
       if (watch)
         watch->add_row(row);
+      if (loop_watch)
+        loop_watch->add_row(row);
     };
     if (resumed)
       // The history up to the checkpoint, as the interrupted run wrote it
@@ -273,6 +358,8 @@ namespace kessel::apps
           history.write(row);
           if (watch)
             watch->add_row(row);
+          if (loop_watch)
+            loop_watch->add_row(row);
         }
     else
       record();
@@ -298,6 +385,12 @@ namespace kessel::apps
           model->save(state);
           c.outlets[simulation->mesh.serial.faces.at(id).name] = state.str();
         }
+      if (simulation->network)
+        {
+          std::ostringstream state;
+          simulation->network->save(state);
+          c.outlets[closed_loop_key] = state.str();
+        }
       if (root)
         try
           {
@@ -320,7 +413,7 @@ namespace kessel::apps
 
     // Until periodic, each line says where in the run it is: cycle k of at
     // most N, step j of the cycle's M.
-    if (watch)
+    if (steps_per_cycle > 0)
       print << "Running until periodic: at most " << maximum_cycles
             << " cycles of " << steps_per_cycle << " steps, tolerance "
             << periodicity_tolerance * 100. << " %\n"
@@ -359,7 +452,7 @@ namespace kessel::apps
                 "continues from there."));
           }
         record();
-        if (watch)
+        if (steps_per_cycle > 0)
           print << std::setw(5) << (r.step - 1) / steps_per_cycle + 1
                 << std::setw(6) << (r.step - 1) % steps_per_cycle + 1 << '/'
                 << std::left << std::setw(4) << steps_per_cycle << std::right;
@@ -389,12 +482,22 @@ namespace kessel::apps
                   record(jump);
               }
           }
+        if (loop_watch && r.step % steps_per_cycle == 0)
+          {
+            periodic = loop_watch->cycle_completed(r.step / steps_per_cycle,
+                                                   *simulation->network,
+                                                   print);
+            if (!periodic && n + 1 < total_steps &&
+                loop_watch->accelerate(*simulation->network, print))
+              record();
+          }
         if ((output_every > 0 && r.step % output_every == 0) ||
             n + 1 == total_steps || periodic)
           solver.write_fields(output_directory);
         interrupted = interrupt.requested(comm);
         if ((checkpoint_every > 0 && r.step % checkpoint_every == 0) ||
-            (watch && r.step % steps_per_cycle == 0 && !periodic) ||
+            (steps_per_cycle > 0 && r.step % steps_per_cycle == 0 &&
+             !periodic) ||
             interrupted || (checkpoint_due() && n + 1 < total_steps))
           checkpoint();
         if (interrupted)
@@ -408,6 +511,14 @@ namespace kessel::apps
       }
     if (watch && root)
       watch->write_results(output_directory, history, periodic, print);
+    if (loop_watch && root)
+      {
+        loop_watch->write_results(output_directory);
+        if (!periodic)
+          print << "Not periodic after " << maximum_cycles
+                << " cardiac cycles (closed loop; "
+                   "closed_loop_periodicity.csv)\n";
+      }
     if (statistics)
       {
         *statistics                 = Statistics();
@@ -416,6 +527,8 @@ namespace kessel::apps
         statistics->solve_seconds   = stage.wall_time();
         statistics->steps           = solver.step();
         statistics->periodic        = periodic;
+        if (loop_watch)
+          statistics->cycles = loop_watch->distances().size();
         if (watch)
           {
             const auto &a      = watch->analysis();

@@ -3,6 +3,9 @@
 #include <kessel/coupling/lumped_network.h>
 #include <kessel/lumped/boundary_conditions.h>
 
+#include <algorithm>
+#include <cmath>
+
 
 namespace kessel::coupling
 {
@@ -65,15 +68,48 @@ namespace kessel::coupling
     step_flow_start = flow_start;
     if (!integrator || integrator_dt != dt)
       {
+        // The network keeps (at most) its own time step: stiff blocks such
+        // as the heart's tanh valves need it, the coupled model may not.
         const auto &p = network_model->parameters;
+        substeps      = substeps_per_step(dt);
         integrator    = std::make_unique<lumped::GeneralizedAlpha>(
           network_model->network,
-          dt,
+          dt / substeps,
           p.rho_infinity,
           p.absolute_tolerance,
           p.maximum_nonlinear_iterations);
         integrator_dt = dt;
       }
+    // A fresh Newton matrix at every step: the trial steps of a step then
+    // do not depend on the steps before, and a resumed run repeats the
+    // uninterrupted one exactly.
+    integrator->refresh_jacobian();
+  }
+
+
+
+  unsigned int
+  LumpedNetworkCoupling::substeps_per_step(const double dt) const
+  {
+    const unsigned int n =
+      network_model->parameters.number_of_time_pts_per_cardiac_cycle;
+    const double own = n > 1 ? network_model->period / (n - 1) : dt;
+    return static_cast<unsigned int>(std::max(1., std::ceil(dt / own - 1e-9)));
+  }
+
+
+
+  void
+  LumpedNetworkCoupling::take_step(lumped::State             &state,
+                                   const std::vector<double> &flow_end) const
+  {
+    for (unsigned int i = 0; i < sources.size(); ++i)
+      sources[i]->set_step(step_time,
+                           step_size,
+                           sign[i] * step_flow_start[i],
+                           sign[i] * flow_end[i]);
+    for (unsigned int k = 0; k < substeps; ++k)
+      integrator->step(state, step_time + k * step_size / substeps);
   }
 
 
@@ -83,13 +119,8 @@ namespace kessel::coupling
   {
     AssertThrow(flow_end.size() == sources.size(),
                 dealii::ExcMessage("One flow per coupled face."));
-    for (unsigned int i = 0; i < sources.size(); ++i)
-      sources[i]->set_step(step_time,
-                           step_size,
-                           sign[i] * step_flow_start[i],
-                           sign[i] * flow_end[i]);
     lumped::State s = current;
-    integrator->step(s, step_time);
+    take_step(s, flow_end);
     std::vector<double> p(sources.size());
     for (unsigned int i = 0; i < sources.size(); ++i)
       p[i] = s.y[pressure_index[i]];
@@ -125,12 +156,7 @@ namespace kessel::coupling
   void
   LumpedNetworkCoupling::commit(const std::vector<double> &flow_end)
   {
-    for (unsigned int i = 0; i < sources.size(); ++i)
-      sources[i]->set_step(step_time,
-                           step_size,
-                           sign[i] * step_flow_start[i],
-                           sign[i] * flow_end[i]);
-    integrator->step(current, step_time);
+    take_step(current, flow_end);
   }
 
 
@@ -147,6 +173,42 @@ namespace kessel::coupling
   LumpedNetworkCoupling::model() const
   {
     return *network_model;
+  }
+
+
+
+  std::vector<std::pair<std::string, double>>
+  LumpedNetworkCoupling::named_state() const
+  {
+    std::vector<std::pair<std::string, double>> values;
+    for (const auto &[name, i] : network_model->named_unknowns())
+      values.emplace_back(name, current.y[i]);
+    return values;
+  }
+
+
+
+  std::map<std::string, std::pair<double, double>>
+  LumpedNetworkCoupling::named_rates() const
+  {
+    std::map<std::string, std::pair<double, double>> values;
+    for (const auto &[name, i] : network_model->named_unknowns())
+      values[name] = {current.y[i], current.ydot[i]};
+    return values;
+  }
+
+
+
+  void
+  LumpedNetworkCoupling::set_named_state(
+    const std::map<std::string, std::pair<double, double>> &values)
+  {
+    for (const auto &[name, i] : network_model->named_unknowns())
+      if (const auto it = values.find(name); it != values.end())
+        {
+          current.y[i]    = it->second.first;
+          current.ydot[i] = it->second.second;
+        }
   }
 
 

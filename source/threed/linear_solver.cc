@@ -146,9 +146,9 @@ namespace kessel::threed
 
 
 
-  SystemOperator::SystemOperator(const BlockMatrix         &matrix,
-                                 const CouplingVectors     &vectors,
-                                 const std::vector<double> &scales)
+  SystemOperator::SystemOperator(const BlockMatrix                &matrix,
+                                 const CouplingVectors            &vectors,
+                                 const dealii::FullMatrix<double> &scales)
     : matrix(matrix)
     , vectors(vectors)
     , scales(scales)
@@ -162,10 +162,12 @@ namespace kessel::threed
     matrix.vmult(dst, src);
     if (vectors.size() == 0)
       return;
-    std::vector<double> c = vectors.dot(src.block(0));
-    for (unsigned int k = 0; k < c.size(); ++k)
-      c[k] *= scales[k];
-    vectors.add(dst.block(0), c);
+    const std::vector<double> c = vectors.dot(src.block(0));
+    std::vector<double>       sc(c.size(), 0.);
+    for (unsigned int i = 0; i < c.size(); ++i)
+      for (unsigned int j = 0; j < c.size(); ++j)
+        sc[i] += scales(i, j) * c[j];
+    vectors.add(dst.block(0), sc);
   }
 
 
@@ -183,21 +185,19 @@ namespace kessel::threed
       return s;
     }
 
-    /// (I + S X)^{-1} S for S = diag(@p scales): the k x k core of a
-    /// Woodbury correction of a rank-k term V S V^T, X = V^T B^{-1} V.
+    /// (I + S X)^{-1} S: the k x k core of a Woodbury correction of a
+    /// rank-k term V S V^T, X = V^T B^{-1} V.
     dealii::FullMatrix<double>
-    woodbury_core(const std::vector<double>        &scales,
+    woodbury_core(const dealii::FullMatrix<double> &scales,
                   const dealii::FullMatrix<double> &x)
     {
-      const unsigned int         k = scales.size();
+      const unsigned int         k = scales.m();
       dealii::FullMatrix<double> m(k, k), core(k, k);
+      scales.mmult(m, x);
       for (unsigned int i = 0; i < k; ++i)
-        for (unsigned int j = 0; j < k; ++j)
-          m(i, j) = (i == j ? 1. : 0.) + scales[i] * x(i, j);
+        m(i, i) += 1.;
       m.gauss_jordan();
-      for (unsigned int i = 0; i < k; ++i)
-        for (unsigned int j = 0; j < k; ++j)
-          core(i, j) = m(i, j) * scales[j];
+      m.mmult(core, scales);
       return core;
     }
 
@@ -309,16 +309,16 @@ namespace kessel::threed
         for (unsigned int j = 0; j < k; ++j)
           ltt(i, j) = schur_l[i] * schur_t[j];
     }
-    set_scales(std::vector<double>(k, 0.));
+    set_scales(dealii::FullMatrix<double>(k, k));
   }
 
 
 
   void
-  BlockPreconditioner::set_scales(const std::vector<double> &s)
+  BlockPreconditioner::set_scales(const dealii::FullMatrix<double> &s)
   {
     scales               = s;
-    const unsigned int k = scales.size();
+    const unsigned int k = scales.m();
     woodbury.reinit(k, k);
     if (k == 0)
       return;
@@ -385,7 +385,7 @@ namespace kessel::threed
     matrix->block(0, 1).vmult(tmp, dst.block(1));
     tmp.sadd(-1., 1., src.block(0));
     velocity_amg.vmult(dst.block(0), tmp);
-    const unsigned int k = scales.size();
+    const unsigned int k = scales.m();
     if (k == 0)
       return;
     const std::vector<double> c = vectors->dot(dst.block(0));

@@ -21,6 +21,7 @@
 
 #include "navier_stokes_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -138,19 +139,36 @@ namespace kessel::threed
         d->wall_ids.push_back(id);
       else
         {
-          AssertThrow(id == d->inlet_id || d->outlets.count(id),
+          const auto in_network =
+            std::find(d->network_faces.begin(), d->network_faces.end(), id);
+          const bool coupled = in_network != d->network_faces.end();
+          AssertThrow(id == d->inlet_id || d->outlets.count(id) || coupled,
                       dealii::ExcMessage("The cap '" + info.name +
                                          "' has no boundary condition."));
+          AssertThrow(!coupled || (id != d->inlet_id && !d->outlets.count(id)),
+                      dealii::ExcMessage(
+                        "The cap '" + info.name +
+                        "' has two boundary conditions: the 0D network's "
+                        "face and an inflow or outlet model."));
           internal::Cap cap;
           cap.id   = id;
           cap.name = info.name;
-          if (id != d->inlet_id)
+          if (coupled)
+            cap.network_face = in_network - d->network_faces.begin();
+          else if (id != d->inlet_id)
             cap.outlet = d->outlets.at(id);
           d->caps.push_back(std::move(cap));
           d->cap_names.push_back(info.name);
         }
-    AssertThrow(d->inlet != nullptr,
+    AssertThrow(d->inlet != nullptr || d->network != nullptr,
                 dealii::ExcMessage("The 3D model has no inlet."));
+    for (const unsigned int id : d->network_faces)
+      AssertThrow(std::any_of(d->caps.begin(),
+                              d->caps.end(),
+                              [&](const auto &cap) { return cap.id == id; }),
+                  dealii::ExcMessage("The 0D network's face " +
+                                     std::to_string(id) +
+                                     " is not a cap of the mesh."));
 
     d->dof.distribute_dofs(*d->fe);
     const std::vector<unsigned int> blocks = {0, 0, 0, 1};
@@ -175,13 +193,14 @@ namespace kessel::threed
         dealii::Functions::ZeroFunction<3>(4),
         d->zero_constraints,
         velocity_mask);
-    dealii::VectorTools::interpolate_boundary_values(
-      *d->mapping,
-      d->dof,
-      d->inlet_id,
-      dealii::Functions::ZeroFunction<3>(4),
-      d->zero_constraints,
-      velocity_mask);
+    if (d->inlet)
+      dealii::VectorTools::interpolate_boundary_values(
+        *d->mapping,
+        d->dof,
+        d->inlet_id,
+        dealii::Functions::ZeroFunction<3>(4),
+        d->zero_constraints,
+        velocity_mask);
     d->zero_constraints.close();
 
     dealii::TrilinosWrappers::BlockSparsityPattern sp(d->owned,
@@ -305,7 +324,7 @@ namespace kessel::threed
           if (d->zero_constraints.is_constrained(i))
             cap.coupling(i) = 0.;
         cap.coupling.compress(dealii::VectorOperation::insert);
-        if (cap.id == d->inlet_id)
+        if (cap.id == d->inlet_id && d->inlet)
           d->inlet->set_outward_normal(cap.normal);
       }
 
@@ -328,9 +347,12 @@ namespace kessel::threed
     const dealii::ComponentMask              velocity_mask =
       d->fe->component_mask(velocities);
     std::map<dealii::types::global_dof_index, double> values;
-    d->inlet->set_time(t);
-    dealii::VectorTools::interpolate_boundary_values(
-      *d->mapping, d->dof, d->inlet_id, *d->inlet, values, velocity_mask);
+    if (d->inlet)
+      {
+        d->inlet->set_time(t);
+        dealii::VectorTools::interpolate_boundary_values(
+          *d->mapping, d->dof, d->inlet_id, *d->inlet, values, velocity_mask);
+      }
     // No slip wins on the inlet rim.
     for (const unsigned int id : d->wall_ids)
       dealii::VectorTools::interpolate_boundary_values(
@@ -388,10 +410,10 @@ namespace kessel::threed
         const auto [c, a] = d->fe->system_to_component_index(i);
         dof[a][c]         = i;
       }
-    // Backflow stabilisation on the faces of outlet caps.
+    // Backflow stabilisation on the faces of caps closed by tractions.
     std::set<dealii::types::boundary_id> outlet_ids;
     for (const internal::Cap &cap : d->caps)
-      if (cap.outlet && p.backflow > 0.)
+      if (cap.coupled() && p.backflow > 0.)
         outlet_ids.insert(cap.id);
     dealii::FEFaceValues<3>                      face_values(*d->mapping,
                                         *d->fe,

@@ -9,6 +9,7 @@
 #include <deal.II/fe/mapping.h>
 #include <deal.II/lac/affine_constraints.h>
 
+#include <kessel/coupling/lumped_network.h>
 #include <kessel/threed/linear_solver.h>
 #include <kessel/threed/navier_stokes.h>
 #include <kessel/threed/point_values.h>
@@ -34,7 +35,18 @@ namespace kessel::threed
       double                                 area = 0.;
       dealii::Tensor<1, 3>                   normal;
       std::shared_ptr<coupling::OutletModel> outlet;
-      double                                 flow_start = 0.;
+      /// The cap's place among the faces of the 0D network that couples
+      /// several caps (NavierStokes::set_network), or -1.
+      int    network_face = -1;
+      double flow_start   = 0.;
+
+      /// Whether a traction P(Q) closes the cap (an outlet model or the
+      /// network), rather than a prescribed inflow.
+      bool
+      coupled() const
+      {
+        return outlet != nullptr || network_face >= 0;
+      }
     };
   } // namespace internal
 
@@ -77,7 +89,11 @@ namespace kessel::threed
     unsigned int               inlet_id = dealii::numbers::invalid_unsigned_int;
     std::shared_ptr<InflowProfile>                                 inlet;
     std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
-    BlockPreconditioner preconditioner;
+    /// The 0D network coupled at several caps, and those caps in its face
+    /// order.
+    std::shared_ptr<coupling::LumpedNetworkCoupling> network;
+    std::vector<unsigned int>                        network_faces;
+    BlockPreconditioner                              preconditioner;
     /// The caps' coupling vectors (fixed by the mesh; built at the first
     /// step after setup(), kept with the preconditioner that refers to them).
     std::unique_ptr<CouplingVectors> couplings;
@@ -88,7 +104,7 @@ namespace kessel::threed
         {
           std::vector<Vector> vectors;
           for (const auto &cap : caps)
-            if (cap.outlet)
+            if (cap.coupled())
               vectors.push_back(cap.coupling);
           couplings = std::make_unique<CouplingVectors>(vectors);
         }

@@ -1,6 +1,6 @@
 // One time step of the 3D solver: generalised-alpha with Newton on the
-// coupled velocity-pressure system, the outlets implicit through their
-// rank-one terms (NavierStokes::attempt_step; the retries of a failed step
+// coupled velocity-pressure system, the caps' tractions implicit through
+// their rank-k term (NavierStokes::attempt_step; the retries of a failed step
 // are in step_recovery.cc).
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/solver_control.h>
@@ -63,18 +63,13 @@ namespace kessel::threed
     // Predictor: constant velocity and pressure, the inflow at t_{n+1}.
     d->solution = d->old_solution;
     set_boundary_values(t_new);
-    for (auto &cap : d->caps)
-      if (cap.outlet)
-        {
-          cap.flow_start = cap.weights.block(0) * d->old_solution.block(0);
-          cap.outlet->begin_step(d->time, dt, cap.flow_start);
-        }
+    begin_cap_step(dt);
 
-    BlockVector            rate_new(d->old_rate);
-    std::vector<double>    scales;
-    const CouplingVectors &couplings = d->coupling_vectors();
-    auto                  &age       = d->preconditioner_age;
-    bool                   built     = false;
+    BlockVector                rate_new(d->old_rate);
+    dealii::FullMatrix<double> scales;
+    const CouplingVectors     &couplings = d->coupling_vectors();
+    auto                      &age       = d->preconditioner_age;
+    bool                       built     = false;
     double momentum0 = 0., continuity0 = 0., previous_relative_residual = 1.;
     // The continuity rows scaled so that both blocks weigh alike in the
     // Krylov solver's norm (their residuals differ by orders of magnitude,
@@ -86,18 +81,11 @@ namespace kessel::threed
       {
         compute_levels(rate_new, dt);
 
-        // Residual (and tangent) with the outlet tractions P_k(Q_k) and
-        // their rank-one derivatives.
+        // Residual (and tangent) with the cap tractions P(Q) and their
+        // rank-k derivative.
         const auto assemble_system = [&](const bool with_matrix) {
           assemble(with_matrix);
-          scales.clear();
-          for (const auto &cap : d->caps)
-            if (cap.outlet)
-              {
-                const double q = cap.weights.block(0) * d->solution.block(0);
-                d->rhs.block(0).add(-cap.outlet->pressure(q), cap.coupling);
-                scales.push_back(cap.outlet->dpressure_dflow(q));
-              }
+          scales = add_cap_tractions();
         };
         bool fresh_tangent = it == 0 || !p.reuse_tangent;
         assemble_system(fresh_tangent);
@@ -209,19 +197,11 @@ namespace kessel::threed
     d->committed_age    = age;
     d->committed_origin = d->origin;
 
-    d->old_rate     = rate_new;
-    d->old_solution = d->solution;
-    d->time         = t_new;
-    double inflow   = 0.;
-    for (auto &cap : d->caps)
-      {
-        const double q = cap.weights.block(0) * d->solution.block(0);
-        report.mass_balance += q;
-        if (cap.outlet)
-          cap.outlet->commit(q);
-        else
-          inflow += std::abs(q);
-      }
+    d->old_rate                  = rate_new;
+    d->old_solution              = d->solution;
+    d->time                      = t_new;
+    const auto [balance, inflow] = commit_caps();
+    report.mass_balance          = balance;
     // Relative to the largest inflow so far: at an instant of zero inflow
     // the imbalance is round-off over round-off.
     d->largest_inflow = std::max(d->largest_inflow, inflow);

@@ -66,6 +66,12 @@ namespace kessel::threed
             cap.outlet->save(out);
             saved->outlets.push_back(out.str());
           }
+      if (d->network)
+        {
+          std::ostringstream out;
+          d->network->save(out);
+          saved->outlets.push_back(out.str());
+        }
     };
     const auto restore = [&]() {
       d->old_solution     = saved->solution;
@@ -82,6 +88,11 @@ namespace kessel::threed
             std::istringstream in(saved->outlets[k++]);
             cap.outlet->load(in);
           }
+      if (d->network)
+        {
+          std::istringstream in(saved->outlets[k++]);
+          d->network->load(in);
+        }
     };
 
     // The step as @p n substeps; the report of the whole step.

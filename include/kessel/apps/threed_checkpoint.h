@@ -19,11 +19,16 @@ namespace kessel::apps
   /**
    * Everything a 3D run needs to continue where it stopped, independent of
    * the number of ranks: the solver's state (by vertex of the serial mesh),
-   * each outlet model's internal state by cap name, every row written to
+   * each outlet model's internal state by cap name (a closed loop's
+   * network under closed_loop_key), every row written to
    * outlets.csv so far (the periodicity monitor and the last-cycle table
    * are rebuilt from it), and the surrogate-Newton step's cycle-start
    * capacitor pressures.
    */
+  /// The key of a closed loop's 0D network among the outlet states (not
+  /// a cap name: those have no spaces).
+  inline const std::string closed_loop_key = "closed loop network";
+
   struct ThreeDCheckpoint
   {
     threed::NavierStokes::State        solver;

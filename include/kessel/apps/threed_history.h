@@ -4,6 +4,7 @@
 #include <kessel/coupling/outlet_model.h>
 
 #include <fstream>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <utility>
@@ -23,10 +24,13 @@ namespace kessel::apps
   class ThreeDHistory
   {
   public:
-    /// The outlet models with states, by cap name, in the order of the
-    /// columns of outlet_states.csv.
-    using StateModels =
-      std::vector<std::pair<std::string, const coupling::OutletModel *>>;
+    /// The internal states of one outlet model (or of the 0D network of a
+    /// closed loop), by name, at the current step.
+    using States = std::function<std::vector<std::pair<std::string, double>>()>;
+    /// The models with states, by cap name (a state's column is
+    /// `<state>_<cap>`, or `<state>` for an empty name), in the order of
+    /// the columns of outlet_states.csv.
+    using StateModels = std::vector<std::pair<std::string, States>>;
 
     /// Opens the files in @p directory (on @p root only) and writes their
     /// headers; @p caps in the solver's order.

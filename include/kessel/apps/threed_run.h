@@ -51,6 +51,8 @@ namespace kessel::apps
       std::shared_ptr<threed::InflowProfile> inflow;
       /// Outlet models by face id (RCRs start at Pc = Pd).
       std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> outlets;
+      /// The closed loop's 0D network (null without one).
+      std::shared_ptr<coupling::LumpedNetworkCoupling> network;
       /// Time spent building the mesh (s).
       double mesh_seconds = 0.;
     };
@@ -134,6 +136,18 @@ namespace kessel::apps
     std::string      profile                    = "parabolic";
     bool             fourier                    = false;
     unsigned int     fourier_modes              = 10;
+    /// A closed loop (prm `Closed loop`): the svZeroDSolver network file
+    /// and its coupling block for each cap it closes (cap, block), in the
+    /// order given; empty without one.
+    std::string                                      closed_loop_file;
+    std::vector<std::pair<std::string, std::string>> closed_loop_faces;
+    /// The closed loop's cardiac period (s), from its network file.
+    double closed_loop_period = 0.;
+
+    /// The cardiac period (s): the closed loop's, else the inflow File's
+    /// (0 for a steady inflow).
+    double
+    period() const;
     /// The outlet conditions by cap, from the inline list or the files.
     network::OutletConditions outlet_conditions;
     bool                      until_periodic        = false;

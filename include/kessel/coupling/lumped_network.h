@@ -8,6 +8,7 @@
 #include <kessel/lumped/model.h>
 
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,7 +32,11 @@ namespace kessel::coupling
    * dyn/cm^2): a trial generalised-alpha step of the whole network, so the
    * coupled Newton iteration sees the network's own response, with the
    * k x k matrix dP/dQ by central differences for the implicit coupling (a
-   * rank-k term). commit() takes the real step.
+   * rank-k term). commit() takes the real step. The network steps at
+   * (at most) its file's own time step, period / (points per cycle - 1):
+   * a coupled step longer than that is taken in equal substeps, the face
+   * flows linear over the whole coupled step (the heart's tanh valves
+   * need svZeroDSolver's fine steps; a 3D model does not).
    */
   class LumpedNetworkCoupling
   {
@@ -72,6 +77,25 @@ namespace kessel::coupling
     const lumped::Model &
     model() const;
 
+    /// Every unknown of the network by svZeroDSolver's name, with its
+    /// value (CGS), for the run's state history.
+    std::vector<std::pair<std::string, double>>
+    named_state() const;
+
+    /// The state (y, y') by name, for a periodic start.
+    std::map<std::string, std::pair<double, double>>
+    named_rates() const;
+
+    /// Replaces the committed state's unknowns named in @p values (y, y')
+    /// between steps: the surrogate-Newton step of a closed loop.
+    void
+    set_named_state(
+      const std::map<std::string, std::pair<double, double>> &values);
+
+    /// The network's substeps in a coupled step of @p dt (s).
+    unsigned int
+    substeps_per_step(const double dt) const;
+
     void
     save(std::ostream &out) const;
     void
@@ -89,6 +113,11 @@ namespace kessel::coupling
     std::vector<double>       step_flow_start;
     mutable std::unique_ptr<lumped::GeneralizedAlpha> integrator;
     double                                            integrator_dt = 0.;
+    unsigned int                                      substeps      = 1;
+
+    /// The step from @p state to @p flow_end at the faces (its substeps).
+    void
+    take_step(lumped::State &state, const std::vector<double> &flow_end) const;
   };
 } // namespace kessel::coupling
 

@@ -76,32 +76,33 @@ namespace kessel::threed
   };
 
   /**
-   * The Newton matrix of the velocity-pressure system, [A G; D C], plus one
-   * rank-one term s_k v_k v_k^T per implicitly coupled outlet on the velocity
-   * block (s_k = dP_k/dQ_k, v_k = int_{Gamma_k} N n). The rank-one terms are
+   * The Newton matrix of the velocity-pressure system, [A G; D C], plus the
+   * rank-k term V S V^T of the implicitly coupled caps on the velocity block
+   * (v_k = int_{Gamma_k} N n, S = dP/dQ: diagonal for outlets with their own
+   * models, full where one 0D network couples several caps). The term is
    * applied in the product, never assembled: a dense coupling of all cap
    * nodes would fill the matrix.
    */
   class SystemOperator
   {
   public:
-    SystemOperator(const BlockMatrix         &matrix,
-                   const CouplingVectors     &vectors,
-                   const std::vector<double> &scales);
+    SystemOperator(const BlockMatrix                &matrix,
+                   const CouplingVectors            &vectors,
+                   const dealii::FullMatrix<double> &scales);
     void
     vmult(BlockVector &dst, const BlockVector &src) const;
 
   private:
-    const BlockMatrix         &matrix;
-    const CouplingVectors     &vectors;
-    const std::vector<double> &scales;
+    const BlockMatrix                &matrix;
+    const CouplingVectors            &vectors;
+    const dealii::FullMatrix<double> &scales;
   };
 
   /**
    * Block upper-triangular preconditioner [Â G; 0 Ŝ]^{-1}: Â^{-1} one ML AMG
    * cycle on the velocity block (NSSA settings for the convective operator,
    * the three constant modes), Ŝ^{-1} one AMG cycle on the SIMPLE Schur
-   * complement C - D diag(A)^{-1} G. The outlets' rank-one terms enter Â
+   * complement C - D diag(A)^{-1} G. The caps' rank-k term enters Â
    * exactly through the Woodbury identity
    * (Â + V S V^T)^{-1} = Â^{-1} - Z (I + S V^T Z)^{-1} S V^T Â^{-1},
    * Z = Â^{-1} V, so the iteration count does not grow with the outlet
@@ -119,9 +120,9 @@ namespace kessel::threed
                const std::vector<std::vector<bool>> &velocity_modes,
                const CouplingVectors                &vectors);
 
-    /// Sets the scales s_k of the rank-one terms (cheap: k x k).
+    /// Sets the k x k matrix S = dP/dQ of the rank-k term (cheap: k x k).
     void
-    set_scales(const std::vector<double> &scales);
+    set_scales(const dealii::FullMatrix<double> &scales);
 
     void
     vmult(BlockVector &dst, const BlockVector &src) const;
@@ -148,7 +149,7 @@ namespace kessel::threed
     /// S_s^{-1} U, V^T diag(A)^{-1} V, L^T T and the k x k Woodbury factor.
     std::vector<Vector>        schur_u, schur_l, schur_t;
     dealii::FullMatrix<double> vdv, ltt, schur_woodbury;
-    std::vector<double>        scales;
+    dealii::FullMatrix<double> scales;
     mutable Vector             tmp;
   };
 

@@ -20,6 +20,11 @@
 #include <string>
 #include <vector>
 
+namespace kessel::coupling
+{
+  class LumpedNetworkCoupling;
+}
+
 namespace kessel::threed
 {
   /// Physics and time stepping of the 3D solver (CGS).
@@ -112,6 +117,18 @@ namespace kessel::threed
     void
     set_outlet(unsigned int                           face_id,
                std::shared_ptr<coupling::OutletModel> model);
+
+    /**
+     * One 0D network closes several caps at once (before setup()):
+     * @p face_ids are the caps in the network's face order. Every cap's
+     * pressure is a function of every cap's flow; the k x k dP/dQ enters
+     * the Newton matrix as a rank-k term. If the inlet is among them (a
+     * closed loop whose heart drives the model), no inflow is prescribed
+     * and set_inlet() is not needed.
+     */
+    void
+    set_network(std::shared_ptr<coupling::LumpedNetworkCoupling> network,
+                const std::vector<unsigned int>                 &face_ids);
 
     /// Distributes dofs, builds matrices, cap vectors; u = 0, p = 0.
     /// set_inlet() and set_outlet() may also be called after setup() to
@@ -243,6 +260,17 @@ namespace kessel::threed
     assemble(bool with_matrix);
     void
     set_boundary_values(double t);
+    /// The caps closed by tractions (cap_coupling.cc): their step starts
+    /// at the committed flows; their pressures P(Q) of the current iterate
+    /// added to the residual, with dP/dQ returned (k x k over the coupled
+    /// caps in cap order); the converged flows committed, with the caps'
+    /// flow sum and the inflow (cm^3/s) returned.
+    void
+    begin_cap_step(double dt);
+    dealii::FullMatrix<double>
+    add_cap_tractions();
+    std::pair<double, double>
+    commit_caps();
     /// The generalised-alpha levels of the current iterate (u_t at n+1 in
     /// @p rate_new, the ghosted states the assembly reads).
     void
