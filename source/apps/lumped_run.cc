@@ -192,8 +192,15 @@ namespace kessel::apps
         until_periodic ?
           std::function<bool(unsigned int, const lumped::State &)>(
             [&](unsigned int, const lumped::State &state) {
-              return loop ? !loop->cycle_completed(state) :
-                            !monitor->cycle_completed();
+              if (!loop)
+                return !monitor->cycle_completed();
+              const bool periodic = loop->cycle_completed(state);
+              if (!loop->last_failure().empty())
+                log << "The shooting of the closed loop did not converge ("
+                    << loop->last_failure()
+                    << "); the cycle is not measured, the next one shoots "
+                       "again\n";
+              return !periodic;
             }) :
           std::function<bool(unsigned int, const lumped::State &)>(),
         [&](const double t, const lumped::State &state) {

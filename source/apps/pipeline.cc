@@ -213,6 +213,17 @@ namespace kessel::apps
 
       ThreeDRun run;
       run.parse_parameters(prm, base::directory_of(filename));
+      AssertThrow(run.closed_loop_file.empty(),
+                  dealii::ExcMessage(
+                    "kessel pipeline: " + filename +
+                    " puts the 3D model inside a closed loop (Navier-Stokes "
+                    "/ Closed loop), which has no inflow for the steady and "
+                    "1d starts nor outlets for the pipeline's report. Run it "
+                    "with `kessel run " +
+                    filename +
+                    "` (Run until periodic = true, Outlet state acceleration "
+                    "= surrogate-newton: periodic by the loop's limit "
+                    "cycle)."));
       run.until_periodic                            = true;
       const std::string              base_directory = run.output_directory;
       const std::vector<std::string> conditions =

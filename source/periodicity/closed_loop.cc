@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 namespace kessel::periodicity
@@ -30,10 +31,23 @@ namespace kessel::periodicity
   bool
   ClosedLoopMonitor::cycle_completed(const lumped::State &state)
   {
+    failure.clear();
     if (!cycle)
       // Shooting from the end of the first cycle (or of the first after a
-      // restart).
-      cycle = lumped::find_limit_cycle(model, state);
+      // restart). If it does not converge, the run goes on and shoots
+      // again from the next cycle's end, closer to the limit cycle.
+      try
+        {
+          cycle = lumped::find_limit_cycle(model, state);
+        }
+      catch (const std::exception &e)
+        {
+          failure = e.what();
+          cycle_distances.push_back(std::numeric_limits<double>::quiet_NaN());
+          for (auto &s : cycle_samples)
+            s.erase(s.begin(), s.end() - 1);
+          return false;
+        }
     // A cycle seen in part (a resumed run) is not measured.
     if (cycle_samples.empty() ||
         cycle_samples[0].size() == cycle->samples[0].size())

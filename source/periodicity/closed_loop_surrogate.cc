@@ -249,6 +249,13 @@ namespace kessel::periodicity
           state.y[index]    = it->second.first;
           state.ydot[index] = it->second.second;
         }
+    // The tighter Newton tolerance of loop_json(), but not below what
+    // round-off leaves of the loop's largest values.
+    double scale = 0.;
+    for (const double y : state.y)
+      scale = std::max(scale, std::abs(y));
+    auto &absolute = model->parameters.absolute_tolerance;
+    absolute       = std::max(absolute, 1e-13 * scale);
     Prediction prediction;
     prediction.cycle = lumped::find_limit_cycle(*model, state, tolerance);
     for (const auto &[name, index] : model->named_unknowns())

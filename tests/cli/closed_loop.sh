@@ -19,12 +19,16 @@
 #   stand-in fitted after each cycle, its loop shot): without the
 #   surrogate-Newton step it is periodic after some cycles; with it in at
 #   most 3 and fewer; the two last cycles agree within 2 % (each within 1 %
-#   of the limit cycle);
+#   of the limit cycle); the loop's volume kept within 1e-8 through the
+#   step;
+# - a network that closes the outlet alone (the inlet keeps its inflow)
+#   equals the LPN outlet of the same network within 1e-10;
 # - parameters/closed-loop-aorta.prm (the built-in aorta, four outlets) on
 #   2 ranks: periodic in at most 3 cycles, the loop's volume constant within
 #   1e-8 of the total through the surrogate-Newton step;
-# - a closed loop with a 1d start, a coupled face that is not a cap and a
-#   block the network lacks are refused with the reason.
+# - a closed loop with a 1d start, a coupled face that is not a cap, a
+#   block the network lacks, and `kessel pipeline` of a closed loop are
+#   refused with the reason.
 # usage: closed_loop.sh KESSEL
 set -u
 kessel=$1
@@ -38,6 +42,14 @@ fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
 /usr/bin/python3 "$source_dir/contrib/closed_loop_network.py" pipe.json outlet:1 --points 1001 ||
   { echo "could not make the network"; exit 1; }
+# Newton to 1e-10 mmHg in every 0D step (the file's 1e-8 mmHg would limit
+# the comparison with the driven 0D run below to 1e-8 of the ranges).
+/usr/bin/python3 - <<'PY'
+import json
+net = json.load(open("pipe.json"))
+net["simulation_parameters"]["absolute_tolerance"] = 1e-10 * 1333.22
+json.dump(net, open("pipe.json", "w"), indent=1)
+PY
 cat > pipe.prm <<'EOF'
 set Model            = navier-stokes
 set Output directory = results
@@ -204,6 +216,8 @@ else
 fi
 grep -q "^cycle,distance,tau_over_T" surrogate-newton/closed_loop_periodicity.csv ||
   fail "no closed_loop_periodicity.csv"
+/usr/bin/python3 volume.py pipe.json surrogate-newton/outlet_states.csv ||
+  failures=$((failures + 1))
 /usr/bin/python3 - "$plain" "$fast" <<'PY' || failures=$((failures + 1))
 import csv, sys
 plain, fast = int(sys.argv[1]), int(sys.argv[2])
@@ -238,6 +252,51 @@ fi
 /usr/bin/python3 volume.py closed-loop-aorta.json closed-loop-aorta-results/outlet_states.csv ||
   failures=$((failures + 1))
 
+# A network that closes only the outlet (the inlet keeps its inflow
+# File) is the LPN outlet of the same network: rcr-pipe.prm with a
+# stenosis vessel and an RCR, once as `outlet: LPN` (coupling::LumpedOutlet),
+# once as a Closed loop network with one coupling block.
+cp "$source_dir/parameters/pipe_inflow.flow" .
+cat > lpn.json <<'JSON'
+{"simulation_parameters": {"number_of_cardiac_cycles": 1,
+  "number_of_time_pts_per_cardiac_cycle": 101, "steady_initial": false},
+ "boundary_conditions": [
+  {"bc_name": "IN", "bc_type": "FLOW", "bc_values": {"Q": [0.0, 0.0], "t": [0.0, 1.0]}},
+  {"bc_name": "OUT", "bc_type": "RCR",
+   "bc_values": {"Rp": 121.0, "C": 1.5e-4, "Rd": 1212.0, "Pd": 0.0}}],
+ "vessels": [{"vessel_id": 0, "vessel_name": "stenosis",
+  "zero_d_element_type": "BloodVessel",
+  "zero_d_element_values": {"R_poiseuille": 20.0, "stenosis_coefficient": 2.0},
+  "boundary_conditions": {"inlet": "IN", "outlet": "OUT"}}]}
+JSON
+/usr/bin/python3 - <<'PY'
+import json
+net = json.load(open("lpn.json"))
+del net["boundary_conditions"][0]
+del net["vessels"][0]["boundary_conditions"]["inlet"]
+net["simulation_parameters"]["cardiac_period"] = 1.0
+net["external_solver_coupling_blocks"] = [
+    {"name": "cap", "type": "FLOW", "location": "inlet",
+     "connected_block": "stenosis", "values": {"t": [0.0, 1.0], "Q": [0.0, 0.0]}}]
+json.dump(net, open("open.json", "w"))
+PY
+sed -e 's/set Number of time steps   = 300/set Number of time steps = 100/' \
+    -e 's/    set Fields every = 25/    set Fields every = 0/' \
+    -e 's/set Outlet conditions      = outlet: RCR 121 1.5e-4 1212 0/set Outlet conditions = outlet: LPN lpn.json IN/' \
+    "$source_dir/parameters/rcr-pipe.prm" > lpn.prm
+sed 's/set Outlet conditions = outlet: LPN lpn.json IN/subsection Closed loop\n    set Network file = open.json\n    set Coupled faces = outlet: cap\n  end/' \
+    lpn.prm > open.prm
+grep -q "LPN lpn.json" lpn.prm && grep -q "Network file = open.json" open.prm ||
+  { echo "could not edit the prm"; exit 1; }
+"$kessel" run lpn.prm > lpn.log 2>&1 || fail "the LPN outlet run failed"
+cp rcr-pipe-results/outlets.csv lpn.csv
+"$kessel" run open.prm > open.log 2>&1 || fail "the one-face network run failed"
+if sh "$source_dir/tests/cli/compare_csv.sh" lpn.csv rcr-pipe-results/outlets.csv 1e-10 1e-4; then
+  echo "ok: a network closing the outlet alone equals the LPN outlet of the same network within 1e-10"
+else
+  fail "the one-face network differs from the LPN outlet"
+fi
+
 # Refused: a 1d start, a face that is not a cap, a block the network lacks.
 refused() {
   title=$1 message=$2
@@ -255,4 +314,11 @@ sed 's/inlet: heart; outlet: outlet/inlet: heart; exit: outlet/' pipe.prm > bad.
 refused "a face that is not a cap" "'exit' in Coupled faces is not a cap"
 sed 's/inlet: heart; outlet: outlet/inlet: heart; outlet: systemic/' pipe.prm > bad.prm
 refused "a block the network lacks" "no FLOW coupling block 'systemic'"
+if "$kessel" pipeline pipe.prm > bad.log 2>&1; then
+  fail "kessel pipeline ran a closed loop"
+elif grep -q "inside a closed loop" bad.log; then
+  echo "ok: kessel pipeline refuses a closed loop and names kessel run"
+else
+  fail "kessel pipeline: no reason given"; tail -3 bad.log
+fi
 exit $failures

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <ostream>
+#include <string>
 #include <vector>
 
 namespace kessel::periodicity
@@ -34,6 +35,14 @@ namespace kessel::periodicity
     bool
     cycle_completed(const lumped::State &state);
 
+    /// Why the shooting at the last cycle's end failed (empty if it did
+    /// not): the cycle is then not measured, and the next one shoots again.
+    const std::string &
+    last_failure() const
+    {
+      return failure;
+    }
+
     /// The distances of the cycles so far, from the first.
     const std::vector<double> &
     distances() const;
@@ -58,6 +67,7 @@ namespace kessel::periodicity
     std::vector<std::vector<double>>                  cycle_samples;
     std::optional<lumped::LimitCycle>                 cycle;
     std::vector<double>                               cycle_distances;
+    std::string                                       failure;
   };
 } // namespace kessel::periodicity
 
