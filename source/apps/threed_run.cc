@@ -177,9 +177,7 @@ namespace kessel::apps
                               const std::map<std::string, double> &pc0) const
   {
     const nlohmann::ordered_json root =
-      network::outlet_conditions_json(outlet_conditions,
-                                      inflow_table.period(),
-                                      pc0);
+      network::outlet_conditions_json(outlet_conditions, period(), pc0);
     base::AtomicFile file(filename);
     file.stream() << root.dump(1) << '\n';
     file.commit();
@@ -229,6 +227,13 @@ namespace kessel::apps
                   initial_condition + " start needs a prescribed inflow."));
     if (until_periodic && simulation->network)
       {
+        AssertThrow(simulation->outlets.empty() && !simulation->inflow,
+                    dealii::ExcMessage(
+                      "Navier-Stokes: Run until periodic by the loop's "
+                      "limit cycle needs every cap, the inlet included, "
+                      "to be a face of the Closed loop network (the loop's "
+                      "stand-in keeps its blood volume; an inflow File or "
+                      "an outlet with its own model adds or drains blood)."));
         ClosedLoopWatch::Settings settings;
         settings.period         = period();
         settings.time_step      = flow.time_step;
@@ -502,6 +507,8 @@ namespace kessel::apps
           checkpoint();
         if (interrupted)
           {
+            if (loop_watch && root)
+              loop_watch->write_results(output_directory);
             print << "Interrupted by a signal at step " << r.step
                   << " (t = " << r.time
                   << " s): checkpoint written; continue with `kessel run "

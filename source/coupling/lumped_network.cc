@@ -56,6 +56,14 @@ namespace kessel::coupling
 
 
 
+  bool
+  LumpedNetworkCoupling::feeds_model(const unsigned int i) const
+  {
+    return sign.at(i) < 0.;
+  }
+
+
+
   void
   LumpedNetworkCoupling::begin_step(const double               time,
                                     const double               dt,

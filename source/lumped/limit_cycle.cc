@@ -102,10 +102,12 @@ namespace kessel::lumped
 
 
   LimitCycle
-  find_limit_cycle(Model             &model,
-                   const State       &guess,
-                   const double       tolerance,
-                   const unsigned int max_iterations)
+  find_limit_cycle(
+    Model                                                   &model,
+    const State                                             &guess,
+    const double                                             tolerance,
+    const unsigned int                                       max_iterations,
+    const std::vector<std::pair<std::string, unsigned int>> *monitored)
   {
     const auto        &p       = model.parameters;
     Network           &network = model.network;
@@ -119,7 +121,7 @@ namespace kessel::lumped
                                 p.maximum_nonlinear_iterations);
 
     LimitCycle result;
-    result.unknowns = closed_loop_unknowns(model);
+    result.unknowns = monitored ? *monitored : closed_loop_unknowns(model);
     // One cycle from z = (y, y'), the monitored samples if asked.
     const auto cycle = [&](const dealii::Vector<double>     &z,
                            std::vector<std::vector<double>> *samples) {

@@ -114,14 +114,15 @@ namespace kessel::periodicity
             qp += q[n] * drop;
             dp += dq * drop;
           }
-        const double det = qq * dd - qd * qd;
+        const double det        = qq * dd - qd * qd;
+        const bool   two_params = det > 1e-12 * qq * dd && det > 0.;
         double       R = 0., L = 0.;
-        if (det > 1e-12 * qq * dd && det > 0.)
+        if (two_params)
           {
             R = (qp * dd - dp * qd) / det;
             L = (qq * dp - qd * qp) / det;
           }
-        if (L < 0. || !(det > 0.))
+        if (L < 0. || !two_params)
           {
             L = 0.;
             R = qq > 0. ? qp / qq : 0.;
@@ -256,8 +257,20 @@ namespace kessel::periodicity
       scale = std::max(scale, std::abs(y));
     auto &absolute = model->parameters.absolute_tolerance;
     absolute       = std::max(absolute, 1e-13 * scale);
+    // The distance is measured on the chambers' pressures and volumes and
+    // on the flows at the coupled faces: unknowns of the network itself,
+    // not of the stand-in.
+    std::vector<std::pair<std::string, unsigned int>> monitored;
+    for (const auto &u : lumped::closed_loop_unknowns(*model))
+      if (guess.count(u.first))
+        monitored.push_back(u);
+    for (unsigned int i = 0; i < faces.size(); ++i)
+      for (const auto &[name, index] : model->named_unknowns())
+        if (name == "flow:" + face_connection(i))
+          monitored.emplace_back(name, index);
     Prediction prediction;
-    prediction.cycle = lumped::find_limit_cycle(*model, state, tolerance);
+    prediction.cycle =
+      lumped::find_limit_cycle(*model, state, tolerance, 10, &monitored);
     for (const auto &[name, index] : model->named_unknowns())
       prediction.start[name] = {prediction.cycle.start.y[index],
                                 prediction.cycle.start.ydot[index]};

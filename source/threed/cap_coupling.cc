@@ -17,6 +17,37 @@
 namespace kessel::threed
 {
   void
+  NavierStokes::set_inlet(const unsigned int             face_id,
+                          std::shared_ptr<InflowProfile> profile)
+  {
+    AssertThrow(d->caps.empty() || face_id == d->inlet_id,
+                dealii::ExcMessage("The inlet cap cannot move after setup."));
+    d->inlet_id = face_id;
+    d->inlet    = profile;
+    for (const auto &cap : d->caps)
+      if (cap.id == face_id)
+        d->inlet->set_outward_normal(cap.normal);
+  }
+
+
+
+  void
+  NavierStokes::set_outlet(const unsigned int                     face_id,
+                           std::shared_ptr<coupling::OutletModel> model)
+  {
+    d->outlets[face_id] = model;
+    for (auto &cap : d->caps)
+      if (cap.id == face_id)
+        {
+          AssertThrow(cap.outlet != nullptr,
+                      dealii::ExcMessage("The inlet cannot become an outlet."));
+          cap.outlet = model;
+        }
+  }
+
+
+
+  void
   NavierStokes::set_network(
     std::shared_ptr<coupling::LumpedNetworkCoupling> network,
     const std::vector<unsigned int>                 &face_ids)

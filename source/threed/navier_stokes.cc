@@ -43,37 +43,6 @@ namespace kessel::threed
 
 
   void
-  NavierStokes::set_inlet(const unsigned int             face_id,
-                          std::shared_ptr<InflowProfile> profile)
-  {
-    AssertThrow(d->caps.empty() || face_id == d->inlet_id,
-                dealii::ExcMessage("The inlet cap cannot move after setup."));
-    d->inlet_id = face_id;
-    d->inlet    = profile;
-    for (const auto &cap : d->caps)
-      if (cap.id == face_id)
-        d->inlet->set_outward_normal(cap.normal);
-  }
-
-
-
-  void
-  NavierStokes::set_outlet(const unsigned int                     face_id,
-                           std::shared_ptr<coupling::OutletModel> model)
-  {
-    d->outlets[face_id] = model;
-    for (auto &cap : d->caps)
-      if (cap.id == face_id)
-        {
-          AssertThrow(cap.outlet != nullptr,
-                      dealii::ExcMessage("The inlet cannot become an outlet."));
-          cap.outlet = model;
-        }
-  }
-
-
-
-  void
   NavierStokes::set_initial_condition(const dealii::Function<3> &initial)
   {
     AssertThrow(initial.n_components == 4,
@@ -410,10 +379,12 @@ namespace kessel::threed
         const auto [c, a] = d->fe->system_to_component_index(i);
         dof[a][c]         = i;
       }
-    // Backflow stabilisation on the faces of caps closed by tractions.
+    // Backflow stabilisation on the faces of outlets closed by tractions
+    // (not on a closed loop's inlet, where the flow enters by design).
     std::set<dealii::types::boundary_id> outlet_ids;
     for (const internal::Cap &cap : d->caps)
-      if (cap.coupled() && p.backflow > 0.)
+      if (cap.coupled() && p.backflow > 0. &&
+          !(cap.network_face >= 0 && d->network->feeds_model(cap.network_face)))
         outlet_ids.insert(cap.id);
     dealii::FEFaceValues<3>                      face_values(*d->mapping,
                                         *d->fe,

@@ -88,7 +88,24 @@ namespace kessel::threed
           scales = add_cap_tractions();
         };
         bool fresh_tangent = it == 0 || !p.reuse_tangent;
-        assemble_system(fresh_tangent);
+        // A 0D network that cannot take the step from this iterate (its
+        // Newton does not converge) fails the attempt, which is retried in
+        // substeps, instead of ending the run.
+        const auto assemble_or_fail = [&](const bool with_matrix) {
+          try
+            {
+              assemble_system(with_matrix);
+              return true;
+            }
+          catch (const std::exception &e)
+            {
+              report.failure =
+                std::string("the 0D network's step failed: ") + e.what();
+              return false;
+            }
+        };
+        if (!assemble_or_fail(fresh_tangent))
+          break;
         report.momentum_residual   = d->rhs.block(0).l2_norm();
         report.continuity_residual = d->rhs.block(1).l2_norm();
         if (it == 0)
@@ -134,7 +151,8 @@ namespace kessel::threed
         if (!fresh_tangent &&
             report.relative_residual > 0.1 * previous_relative_residual)
           {
-            assemble_system(true);
+            if (!assemble_or_fail(true))
+              break;
             fresh_tangent    = true;
             assembled_matrix = true;
           }

@@ -27,7 +27,8 @@
 #   2 ranks: periodic in at most 3 cycles, the loop's volume constant within
 #   1e-8 of the total through the surrogate-Newton step;
 # - a closed loop with a 1d start, a coupled face that is not a cap, a
-#   block the network lacks, and `kessel pipeline` of a closed loop are
+#   block the network lacks, a run until periodic by the loop whose inlet
+#   keeps an inflow File, and `kessel pipeline` of a closed loop are
 #   refused with the reason.
 # usage: closed_loop.sh KESSEL
 set -u
@@ -214,7 +215,7 @@ if [ -n "$plain" ] && [ -n "$fast" ] && [ "$fast" -le 3 ] && [ "$fast" -lt "$pla
 else
   fail "periodic after '$plain' cycles, with the surrogate-Newton step after '$fast'"
 fi
-grep -q "^cycle,distance,tau_over_T" surrogate-newton/closed_loop_periodicity.csv ||
+grep -q "^cycle,distance,chamber_distance,flow_cyclic_error" surrogate-newton/closed_loop_periodicity.csv ||
   fail "no closed_loop_periodicity.csv"
 /usr/bin/python3 volume.py pipe.json surrogate-newton/outlet_states.csv ||
   failures=$((failures + 1))
@@ -284,14 +285,14 @@ sed -e 's/set Number of time steps   = 300/set Number of time steps = 100/' \
     -e 's/    set Fields every = 25/    set Fields every = 0/' \
     -e 's/set Outlet conditions      = outlet: RCR 121 1.5e-4 1212 0/set Outlet conditions = outlet: LPN lpn.json IN/' \
     "$source_dir/parameters/rcr-pipe.prm" > lpn.prm
-sed 's/set Outlet conditions = outlet: LPN lpn.json IN/subsection Closed loop\n    set Network file = open.json\n    set Coupled faces = outlet: cap\n  end/' \
-    lpn.prm > open.prm
+sed -e 's/set Outlet conditions = outlet: LPN lpn.json IN/subsection Closed loop\n    set Network file = open.json\n    set Coupled faces = outlet: cap\n  end/' \
+    -e 's/rcr-pipe-results/open-results/' lpn.prm > open.prm
 grep -q "LPN lpn.json" lpn.prm && grep -q "Network file = open.json" open.prm ||
   { echo "could not edit the prm"; exit 1; }
 "$kessel" run lpn.prm > lpn.log 2>&1 || fail "the LPN outlet run failed"
 cp rcr-pipe-results/outlets.csv lpn.csv
 "$kessel" run open.prm > open.log 2>&1 || fail "the one-face network run failed"
-if sh "$source_dir/tests/cli/compare_csv.sh" lpn.csv rcr-pipe-results/outlets.csv 1e-10 1e-4; then
+if sh "$source_dir/tests/cli/compare_csv.sh" lpn.csv open-results/outlets.csv 1e-10 1e-4; then
   echo "ok: a network closing the outlet alone equals the LPN outlet of the same network within 1e-10"
 else
   fail "the one-face network differs from the LPN outlet"
@@ -314,6 +315,8 @@ sed 's/inlet: heart; outlet: outlet/inlet: heart; exit: outlet/' pipe.prm > bad.
 refused "a face that is not a cap" "'exit' in Coupled faces is not a cap"
 sed 's/inlet: heart; outlet: outlet/inlet: heart; outlet: systemic/' pipe.prm > bad.prm
 refused "a block the network lacks" "no FLOW coupling block 'systemic'"
+sed 's/set Number of time steps = 100/set Run until periodic = true/' open.prm > bad.prm
+refused "until periodic by the loop with an inflow File" "needs every cap, the inlet included"
 if "$kessel" pipeline pipe.prm > bad.log 2>&1; then
   fail "kessel pipeline ran a closed loop"
 elif grep -q "inside a closed loop" bad.log; then

@@ -15,9 +15,12 @@ namespace kessel::apps
    * Run until periodic for a 3D model inside a closed loop: after every
    * cycle, the 3D model's 0D stand-in is fitted to the cycle's face
    * pressures and flows, the limit cycle of the stand-in loop is found by
-   * shooting (periodicity::ClosedLoopSurrogate), and the cycle's distance
-   * to it (pressure and volume of every chamber over the cycle, relative to
-   * their size: lumped::LimitCycle::distance()) is the periodicity error.
+   * shooting (periodicity::ClosedLoopSurrogate). The periodicity error is
+   * the larger of the cycle's distance to it (pressure and volume of every
+   * chamber over the cycle, relative to their size:
+   * lumped::LimitCycle::distance()) and the face flows' cyclic error
+   * (the stand-in's own face flows carry its fitting error and are only
+   * reported).
    * The run stops at the first cycle within the tolerance. With the
    * surrogate-Newton step, the network starts the next cycle from the
    * limit cycle's phase-0 state (the loop's blood volume kept: the
@@ -91,8 +94,12 @@ namespace kessel::apps
     /// and the stand-in's R (dyn s/cm^5) and L (g/cm^4) per face.
     struct Record
     {
-      unsigned int        cycle = 0, iterations = 0;
-      double              distance = 0., tau_over_t = 0., multiplier = 0.;
+      unsigned int cycle = 0, iterations = 0;
+      double       distance = 0., tau_over_t = 0., multiplier = 0.;
+      /// The criterion's parts: the chambers' distance to the limit cycle
+      /// and the face flows' cyclic error (infinite for a first cycle);
+      /// and the stand-in's face flows against the 3D model's.
+      double chamber_distance = 0., flow_error = 0., stand_in_error = 0.;
       std::vector<double> resistance, inductance;
     };
     std::vector<Record> records;

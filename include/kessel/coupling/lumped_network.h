@@ -53,6 +53,11 @@ namespace kessel::coupling
     unsigned int
     n_faces() const;
 
+    /// Whether face @p i feeds the coupled model (its inlet, the heart's
+    /// outflow) rather than taking its outflow.
+    bool
+    feeds_model(const unsigned int i) const;
+
     void
     begin_step(const double               time,
                const double               dt,

@@ -69,13 +69,17 @@ namespace kessel::lumped
 
   /**
    * Shoots from @p guess (a state at phase 0). Throws if Newton does not
-   * converge to @p tolerance (relative) in @p max_iterations.
+   * converge to @p tolerance (relative) in @p max_iterations. The samples
+   * are of @p monitored (names and indices) if given, else of
+   * closed_loop_unknowns().
    */
   LimitCycle
   find_limit_cycle(Model             &model,
                    const State       &guess,
                    const double       tolerance      = 1e-9,
-                   const unsigned int max_iterations = 10);
+                   const unsigned int max_iterations = 10,
+                   const std::vector<std::pair<std::string, unsigned int>>
+                     *monitored = nullptr);
 } // namespace kessel::lumped
 
 #endif

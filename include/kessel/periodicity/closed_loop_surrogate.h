@@ -60,7 +60,9 @@ namespace kessel::periodicity
     std::string
     loop_json(const Fit &fit, const unsigned int points) const;
 
-    /// The stand-in loop's limit cycle and its phase-0 state by name.
+    /// The stand-in loop's limit cycle (its samples: the chambers'
+    /// pressures and volumes and the face flows, all unknowns of the
+    /// network) and its phase-0 state by name.
     struct Prediction
     {
       lumped::LimitCycle                               cycle;
