@@ -128,6 +128,12 @@ namespace kessel::apps
         solver.set_network(simulation->network, ids);
       }
 
+    AssertThrow(!closed.count(inlet_id) || inflow_file.empty(),
+                dealii::ExcMessage(
+                  "Navier-Stokes: the inlet '" + inlet_name +
+                  "' is a face of the Closed loop network, which drives it; "
+                  "remove the Inflow File " +
+                  inflow_file + "."));
     if (!closed.count(inlet_id))
       {
         const base::TimeSeries &table = inflow_table;

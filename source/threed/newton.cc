@@ -5,6 +5,7 @@
 #include <deal.II/base/timer.h>
 #include <deal.II/lac/solver_control.h>
 
+#include <kessel/base/error_context.h>
 #include <kessel/threed/navier_stokes.h>
 
 #include "navier_stokes_data.h"
@@ -83,27 +84,26 @@ namespace kessel::threed
 
         // Residual (and tangent) with the cap tractions P(Q) and their
         // rank-k derivative.
-        const auto assemble_system = [&](const bool with_matrix) {
-          assemble(with_matrix);
-          scales = add_cap_tractions();
-        };
-        bool fresh_tangent = it == 0 || !p.reuse_tangent;
-        // A 0D network that cannot take the step from this iterate (its
-        // Newton does not converge) fails the attempt, which is retried in
-        // substeps, instead of ending the run.
+        // A 0D outlet model or network that cannot take the step from this
+        // iterate (its Newton does not converge) fails the attempt, which
+        // is retried in substeps, instead of ending the run. (Every rank
+        // steps the same 0D models from the same global flows, so all ranks
+        // fail alike; the finite-element assembly stays outside the try.)
         const auto assemble_or_fail = [&](const bool with_matrix) {
+          assemble(with_matrix);
           try
             {
-              assemble_system(with_matrix);
+              scales = add_cap_tractions();
               return true;
             }
           catch (const std::exception &e)
             {
               report.failure =
-                std::string("the 0D network's step failed: ") + e.what();
+                "a 0D model's step failed: " + base::error_message(e);
               return false;
             }
         };
+        bool fresh_tangent = it == 0 || !p.reuse_tangent;
         if (!assemble_or_fail(fresh_tangent))
           break;
         report.momentum_residual   = d->rhs.block(0).l2_norm();

@@ -27,9 +27,10 @@
 #   2 ranks: periodic in at most 3 cycles, the loop's volume constant within
 #   1e-8 of the total through the surrogate-Newton step;
 # - a closed loop with a 1d start, a coupled face that is not a cap, a
-#   block the network lacks, a run until periodic by the loop whose inlet
-#   keeps an inflow File, and `kessel pipeline` of a closed loop are
-#   refused with the reason.
+#   block the network lacks, a network whose Newton fails (retried in
+#   substeps first), an inflow File for a closed inlet, a run until
+#   periodic by the loop whose inlet keeps an inflow File, and `kessel
+#   pipeline` of a closed loop are refused with the reason.
 # usage: closed_loop.sh KESSEL
 set -u
 kessel=$1
@@ -317,6 +318,20 @@ sed 's/inlet: heart; outlet: outlet/inlet: heart; outlet: systemic/' pipe.prm > 
 refused "a block the network lacks" "no FLOW coupling block 'systemic'"
 sed 's/set Number of time steps = 100/set Run until periodic = true/' open.prm > bad.prm
 refused "until periodic by the loop with an inflow File" "needs every cap, the inlet included"
+sed 's/^  subsection Closed loop/  subsection Inflow\n    set File = pipe_inflow.flow\n  end\n\n  subsection Closed loop/' pipe.prm > bad.prm
+refused "an inflow File for a closed inlet" "is a face of the Closed loop network, which drives it"
+# A network whose Newton cannot converge (one iteration allowed): the 3D
+# step is retried in substeps with the reason, then the run stops cleanly.
+/usr/bin/python3 - <<'PY'
+import json
+net = json.load(open("pipe.json"))
+net["simulation_parameters"]["maximum_nonlinear_iterations"] = 1
+json.dump(net, open("stiff.json", "w"))
+PY
+sed 's/Network file  = pipe.json/Network file  = stiff.json/' pipe.prm > bad.prm
+refused "a network that cannot take the step" "failed after .* attempts: a 0D model's step failed: Newton's method did not converge"
+grep -q "attempt in 2 substeps .* a 0D model's step failed.*; retried" bad.log ||
+  fail "the failed 0D step was not retried in substeps"
 if "$kessel" pipeline pipe.prm > bad.log 2>&1; then
   fail "kessel pipeline ran a closed loop"
 elif grep -q "inside a closed loop" bad.log; then
