@@ -99,19 +99,18 @@ namespace kessel::apps
     // network's state at the cycle's end.
     const unsigned int               k = face_blocks.size();
     std::vector<std::vector<double>> flows(k), pressures(k);
-    std::vector<std::size_t>         pressure_column(k);
+    // A network unknown's column in the history rows.
+    const auto column_of = [&](const std::string &name) {
+      for (unsigned int j = 0; j < network_unknowns.size(); ++j)
+        if (network_unknowns[j].first == name)
+          return state_column + j;
+      AssertThrow(false, dealii::ExcMessage("no unknown " + name));
+      return std::size_t(0);
+    };
+    std::vector<std::size_t> pressure_column(k);
     for (unsigned int i = 0; i < k; ++i)
-      {
-        const std::string name  = "pressure:" + surrogate.face_connection(i);
-        bool              found = false;
-        for (unsigned int j = 0; j < network_unknowns.size(); ++j)
-          if (network_unknowns[j].first == name)
-            {
-              pressure_column[i] = state_column + j;
-              found              = true;
-            }
-        AssertThrow(found, dealii::ExcMessage("no unknown " + name));
-      }
+      pressure_column[i] =
+        column_of("pressure:" + surrogate.face_connection(i));
     for (const auto &row : cycle_rows)
       for (unsigned int i = 0; i < k; ++i)
         {
@@ -153,13 +152,8 @@ namespace kessel::apps
     std::vector<std::vector<double>> chamber_samples, face_samples;
     for (unsigned int u = 0; u < prediction->cycle.unknowns.size(); ++u)
       {
-        const auto &unknown = prediction->cycle.unknowns[u];
-        std::size_t column  = 0;
-        for (unsigned int j = 0; j < network_unknowns.size(); ++j)
-          if (network_unknowns[j].first == unknown.first)
-            column = state_column + j;
-        AssertThrow(column > 0,
-                    dealii::ExcMessage("no unknown " + unknown.first));
+        const auto         &unknown = prediction->cycle.unknowns[u];
+        const std::size_t   column  = column_of(unknown.first);
         std::vector<double> run, thinned;
         for (unsigned int n = 0; n <= steps; ++n)
           {
