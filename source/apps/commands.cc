@@ -107,6 +107,36 @@ namespace kessel::apps
          "Built-in model and Meshing parameters from a file"},
         {"--format", "FORMAT", "kessel (default) or mesh-complete"}},
        &mesh_command},
+      {"centerline",
+       "the vessel centreline of a faced surface or volume mesh (no VMTK)",
+       {"kessel centerline SURFACE.vtp|MESH|cylinder|bifurcation|aorta|tree "
+        "--output CL.vtp [--face-names FILE.mdl] [--surface MESH.vtp] "
+        "[--inlet FACE] [--length-unit cm|mm|m] [--edge-size H] [--spacing "
+        "S]"},
+       "Computes the centreline on the volume mesh (a surface is meshed by "
+       "gmsh first): shortest paths from the inlet cap to every outlet cap "
+       "through the lumen, weighted to the medial axis by the wall "
+       "distance, centred in their normal sections and split into branches "
+       "at the bifurcations. Writes VMTK's layout (BranchId, BifurcationId, "
+       "CenterlineId, Path, CenterlineSectionArea, CenterlineSectionNormal, "
+       "MaximumInscribedSphereRadius) in the input's length unit, for "
+       "kessel network and Initial condition / Centerline file.",
+       {{"--output", "CL.vtp", "the centreline file (required)"},
+        {"--face-names", "FILE", "face names (.mdl or `id name [type]`)"},
+        {"--surface",
+         "FILE.vtp",
+         "the surface (ModelFaceID) of a .vtu volume mesh"},
+        {"--inlet",
+         "FACE",
+         "the inlet cap (default: a cap named inlet*/inflow*, else the "
+         "largest cap)"},
+        {"--length-unit", "UNIT", "unit of the input files: cm, mm or m"},
+        {"--edge-size", "H", "edge length (cm) when meshing a surface"},
+        {"--spacing",
+         "S",
+         "distance between centreline points in cm (default: a tenth of "
+         "the median radius of each path)"}},
+       &centerline_command},
       {"network",
        "1D (svOneDSolver) and 0D (svZeroDSolver) models of a centreline",
        {"kessel network CENTERLINE.vtp|cylinder|bifurcation|aorta|tree "

@@ -10,6 +10,7 @@
 #include <kessel/base/atomic_file.h>
 #include <kessel/base/error_context.h>
 #include <kessel/base/run_info.h>
+#include <kessel/base/text_file.h>
 #include <kessel/network/builtin_models.h>
 #include <kessel/network/mesher.h>
 #include <kessel/network/vessel_network.h>
@@ -88,15 +89,7 @@ namespace kessel::apps
 
 
 
-  namespace
-  {
-    bool
-    ends_with(const std::string &s, const std::string &suffix)
-    {
-      return s.size() >= suffix.size() &&
-             s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-    }
-  } // namespace
+  using base::ends_with;
 
 
 

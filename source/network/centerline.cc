@@ -228,6 +228,20 @@ namespace kessel::network
     path->SetName("Path");
     normal->SetName("CenterlineSectionNormal");
     normal->SetNumberOfComponents(3);
+    // VMTK's remaining arrays: no bifurcation regions (every point is on
+    // a branch), CenterlineId one component per inlet-to-outlet line (1 on
+    // the branches it runs through), GlobalNodeId the point index.
+    vtkNew<vtkIntArray> bifurcation_id, centerline_id, global_id;
+    bifurcation_id->SetName("BifurcationId");
+    centerline_id->SetName("CenterlineId");
+    global_id->SetName("GlobalNodeId");
+    const auto outlets = centerline.outlet_branches();
+    centerline_id->SetNumberOfComponents(outlets.size());
+    std::vector<std::vector<int>> on_line(centerline.branches.size(),
+                                          std::vector<int>(outlets.size(), 0));
+    for (std::size_t k = 0; k < outlets.size(); ++k)
+      for (int b = outlets[k]; b >= 0; b = centerline.branches[b].parent)
+        on_line[b][k] = 1;
     std::vector<vtkIdType> last(centerline.branches.size(), -1);
     // Parents before children: branches in breadth-first order.
     std::vector<unsigned int> order{centerline.inlet_branch()};
@@ -243,6 +257,10 @@ namespace kessel::network
             const auto     &p  = branch.points[k];
             const vtkIdType id = points->InsertNextPoint(p[0], p[1], p[2]);
             branch_id->InsertNextValue(branch.id);
+            bifurcation_id->InsertNextValue(-1);
+            global_id->InsertNextValue(id);
+            for (std::size_t c = 0; c < outlets.size(); ++c)
+              centerline_id->InsertNextValue(on_line[b][c]);
             area->InsertNextValue(branch.area[k]);
             radius->InsertNextValue(branch.radius[k]);
             path->InsertNextValue(branch.distance_from_inlet[k]);
@@ -265,7 +283,10 @@ namespace kessel::network
                             static_cast<vtkDataArray *>(area),
                             static_cast<vtkDataArray *>(radius),
                             static_cast<vtkDataArray *>(path),
-                            static_cast<vtkDataArray *>(normal)})
+                            static_cast<vtkDataArray *>(normal),
+                            static_cast<vtkDataArray *>(bifurcation_id),
+                            static_cast<vtkDataArray *>(centerline_id),
+                            static_cast<vtkDataArray *>(global_id)})
       data->GetPointData()->AddArray(a);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetInputData(data);

@@ -24,6 +24,16 @@ namespace kessel::apps
    */
   int
   network_command(const std::vector<std::string> &arguments, std::ostream &log);
+
+  /**
+   * `kessel centerline SURFACE.vtp|MESH|cylinder|... [--face-names F]
+   * [--surface S.vtp] [--inlet FACE] [--length-unit U] [--edge-size H]
+   * [--spacing S] --output CL.vtp`: the centreline computed on the volume
+   * mesh (a surface is meshed first), in VMTK's layout.
+   */
+  int
+  centerline_command(const std::vector<std::string> &arguments,
+                     std::ostream                   &log);
 } // namespace kessel::apps
 
 #endif

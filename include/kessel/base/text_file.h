@@ -15,6 +15,14 @@ namespace kessel::base
   /// Parses JSON; a syntax error throws with @p source and the position.
   nlohmann::json
   parse_json(const std::string &text, const std::string &source);
+
+  /// Whether @p s ends with @p suffix (file extensions).
+  inline bool
+  ends_with(const std::string &s, const std::string &suffix)
+  {
+    return s.size() >= suffix.size() &&
+           s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  }
 } // namespace kessel::base
 
 #endif
