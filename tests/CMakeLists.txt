@@ -28,7 +28,7 @@ foreach(_script failed_runs_keep_results mesh_and_network pipeline_aorta
         zerod_checkpoint parameter_reference guide_examples self_contained
         many_outlets simvascular_project svmultiphysics_case help
         step_recovery pipeline_resume coronary_outlet nonlinear_lpn_outlet
-        preconditioner_reuse closed_loop)
+        preconditioner_reuse closed_loop centerline)
   add_test(NAME cli/${_script}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/${_script}.sh
             $<TARGET_FILE:kessel-bin>)

@@ -101,18 +101,7 @@ namespace kessel::apps
     if (const auto dir = std::filesystem::path(output).parent_path();
         !dir.empty())
       std::filesystem::create_directories(dir);
-    const double f = 1. / unit.cm_per_unit();
-    for (auto &b : centerline.branches)
-      {
-        for (auto &x : b.points)
-          x *= f;
-        for (auto *v :
-             {&b.arc_length, &b.distance_from_inlet, &b.path, &b.radius})
-          for (double &x : *v)
-            x *= f;
-        for (double &A : b.area)
-          A *= f * f;
-      }
+    network::from_cm(centerline, unit);
     network::write_centerline(centerline, output);
     log << "Written: " << output;
     if (!unit.is_cm())

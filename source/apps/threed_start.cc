@@ -10,11 +10,15 @@
 #include <kessel/initial/oned_start.h>
 #include <kessel/initial/steady_start.h>
 #include <kessel/network/builtin_models.h>
+#include <kessel/network/centerline_extraction.h>
+#include <kessel/network/length_unit.h>
 
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <iomanip>
 
 namespace kessel::apps
 {
@@ -99,12 +103,36 @@ namespace kessel::apps
           log << warning << '\n';
         return centerline;
       }
-    AssertThrow(network::is_builtin_model(mesh.source) ||
-                  mesh.source == "hex-cylinder",
-                dealii::ExcMessage(
-                  "Initial condition: Type = 1d needs a Centerline file for "
-                  "the mesh '" +
-                  mesh.source + "' (only built-in models have one)."));
+    if (!network::is_builtin_model(mesh.source) &&
+        mesh.source != "hex-cylinder")
+      {
+        // No centreline file: Kessel's own, from the volume mesh, kept in
+        // the output directory in the mesh's unit (a Centerline file for
+        // the next run, and for SimVascular's tools).
+        AssertThrow(volume != nullptr,
+                    dealii::ExcMessage(
+                      "Initial condition: Type = 1d needs a Centerline file "
+                      "or the volume mesh to compute one from."));
+        network::CenterlineOptions options;
+        options.inlet = inlet_name;
+        network::CenterlineReport report;
+        auto                      centerline =
+          network::compute_centerline(*volume, options, &report);
+        auto written = centerline;
+        network::from_cm(written, mesh.length_unit);
+        std::filesystem::create_directories(output_directory);
+        network::write_centerline(written,
+                                  output_directory + "/centerline.vtp");
+        log << "Initial condition: no Centerline file; computed from the "
+               "mesh (inlet "
+            << report.inlet << ", " << report.outlets.size() << " outlets, "
+            << centerline.branches.size() << " branches, " << std::fixed
+            << std::setprecision(2)
+            << report.seconds_paths + report.seconds_sections
+            << " s) and written to " << output_directory << "/centerline.vtp\n"
+            << std::defaultfloat;
+        return centerline;
+      }
     auto geometry = mesh.geometry;
     geometry.model =
       mesh.source == "hex-cylinder" ? std::string("cylinder") : mesh.source;
@@ -131,7 +159,10 @@ namespace kessel::apps
                       dealii::Patterns::Anything(),
                       "VMTK/SimVascular centreline .vtp for the 1d initial "
                       "condition, in the Mesh's Length unit; empty: the "
-                      "exact centreline of the built-in model.");
+                      "exact centreline of a built-in model, else Kessel's "
+                      "own from the volume mesh (kessel centerline, inlet "
+                      "the Inflow face), written to <Output "
+                      "directory>/centerline.vtp.");
     prm.declare_entry("1D periodicity tolerance",
                       "0.001",
                       dealii::Patterns::Double(0., 1.),

@@ -360,6 +360,11 @@ namespace kessel::network
       if (!tree[b].children.empty())
         bifurcations.push_back(
           split(b, tree, curves, paths, mesh, sections, piece));
+    // An outlet branch keeps at least its cap's centre, however close the
+    // cap is to the bifurcation.
+    for (std::size_t b = 0; b < tree.size(); ++b)
+      if (tree[b].children.empty())
+        piece[b].start = std::min(piece[b].start, piece[b].end);
 
     // The branches, with their sections at the final points; the points
     // without a clean section (bifurcation zones, cap ends) take the area

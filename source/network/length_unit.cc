@@ -96,6 +96,32 @@ namespace kessel::network
 
 
 
+  void
+  from_cm(Centerline &centerline, const LengthUnit &unit)
+  {
+    if (unit.is_cm())
+      return;
+    // mm: times 10 (exact), m: divided by 100.
+    auto scale = [&](const double x, const int power) {
+      return unit.name == "mm" ? x * std::pow(10., power) :
+                                 x / std::pow(100., power);
+    };
+    for (auto &b : centerline.branches)
+      {
+        for (auto &p : b.points)
+          for (unsigned int d = 0; d < 3; ++d)
+            p[d] = scale(p[d], 1);
+        for (auto *v :
+             {&b.arc_length, &b.distance_from_inlet, &b.path, &b.radius})
+          for (double &x : *v)
+            x = scale(x, 1);
+        for (double &a : b.area)
+          a = scale(a, 2);
+      }
+  }
+
+
+
   namespace
   {
     /// Diagonal of the bounding box of @p points (cm).

@@ -155,6 +155,42 @@ namespace kessel::network
   VolumeMesh
   mesh_surface(const Surface &given, const MeshingOptions &options)
   {
+    // An open surface (a face missing, a hole) bounds no volume: say where.
+    {
+      std::map<std::pair<unsigned int, unsigned int>, unsigned int> edges;
+      for (std::size_t t = 0; t < given.triangles.size(); ++t)
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            const unsigned int a = given.triangles[t][k];
+            const unsigned int b = given.triangles[t][(k + 1) % 3];
+            ++edges[{std::min(a, b), std::max(a, b)}];
+          }
+      std::map<unsigned int, unsigned int> open_edges;
+      for (std::size_t t = 0; t < given.triangles.size(); ++t)
+        for (unsigned int k = 0; k < 3; ++k)
+          {
+            const unsigned int a = given.triangles[t][k];
+            const unsigned int b = given.triangles[t][(k + 1) % 3];
+            if (edges[{std::min(a, b), std::max(a, b)}] == 1)
+              ++open_edges[given.face_id[t]];
+          }
+      if (!open_edges.empty())
+        {
+          std::string where;
+          for (const auto &[id, n] : open_edges)
+            where += (where.empty() ? "" : ", ") +
+                     (given.faces.count(id) ? given.faces.at(id).name :
+                                              "face " + std::to_string(id)) +
+                     " (" + std::to_string(n) + ")";
+          AssertThrow(false,
+                      dealii::ExcMessage(
+                        "The surface is not closed: edges of only one "
+                        "triangle on " +
+                        where +
+                        ". A face (a cap?) is missing or the surface has a "
+                        "hole."));
+        }
+    }
     AssertThrow(given.enclosed_volume() > 0.,
                 dealii::ExcMessage(
                   "The surface encloses a non-positive volume: is it closed "

@@ -11,7 +11,7 @@ out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 
 "$kessel" --help > "$out" 2>&1 || fail "kessel --help exits $?"
-for command in run periodicity mesh network map pipeline convert; do
+for command in run periodicity mesh centerline network map pipeline convert; do
   grep -q "^  kessel $command " "$out" || fail "kessel --help does not list '$command'"
   if "$kessel" $command --help > "$out.c" 2>&1; then
     head -1 "$out.c" | grep -q "^kessel $command: " ||

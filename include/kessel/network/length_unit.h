@@ -47,6 +47,10 @@ namespace kessel::network
   void
   to_cm(Centerline &centerline, const LengthUnit &unit);
 
+  /// The inverse: a centreline in cm written in @p unit.
+  void
+  from_cm(Centerline &centerline, const LengthUnit &unit);
+
   /**
    * A warning if a vessel model in cm looks implausible for the unit it
    * was read in: its largest cap (or centreline) radius @p radius and its
