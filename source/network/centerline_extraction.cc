@@ -147,10 +147,20 @@ namespace kessel::network
       while (exit > first && !outside(cp, exit))
         --exit;
       const Vector tb = clean_tangent(cp, exit, -1, 0.5 * dS);
-      const Point  from =
-        exit == first && !outside(cp, exit) && !piece[b].lead.empty() ?
-           piece[b].lead.back() :
-           cp.x[exit];
+      // No clean point of its own before the zone (a short branch between
+      // two bifurcations): the parent goes on from its lead.
+      const bool before_start =
+        exit < piece[b].start || (exit == first && !outside(cp, exit));
+      const Point from = before_start && !piece[b].lead.empty() ?
+                           piece[b].lead.back() :
+                           cp.x[exit];
+      // Nor beyond a child's own bifurcation, on a short child.
+      auto last_index = [&](const unsigned int child) {
+        const Curve &cc = curves[tree[child].paths[0]];
+        return tree[child].children.empty() ?
+                 static_cast<unsigned int>(cc.x.size() - 1) :
+                 cc.index_of_node(tree[child].last);
+      };
 
       std::vector<unsigned int> entry;
       std::vector<Vector>       entry_tangent;
@@ -160,7 +170,8 @@ namespace kessel::network
         {
           const Curve &cc = curves[tree[branch.children[k]].paths[0]];
           unsigned int i  = cc.index_of_node(tree[branch.children[k]].first);
-          while (i + 1 < cc.x.size() && !outside(cc, i))
+          const unsigned int limit = last_index(branch.children[k]);
+          while (i < limit && !outside(cc, i))
             ++i;
           entry.push_back(i);
           entry_tangent.push_back(clean_tangent(cc, i, 1, 0.5 * dS));
@@ -183,8 +194,9 @@ namespace kessel::network
           unsigned int i  = entry[k];
           if (k != c0)
             {
-              const double rc = paths_radius(cc.x[i]);
-              while (i + 1 < cc.x.size() &&
+              const double       rc    = paths_radius(cc.x[i]);
+              const unsigned int limit = last_index(branch.children[k]);
+              while (i < limit &&
                      (!cc.clean[i] || cc.x[i].distance(cc.x[entry[k]]) < rc))
                 ++i;
               entry_tangent[k] = clean_tangent(cc, i, 1, 2 * rc);
@@ -207,6 +219,10 @@ namespace kessel::network
       double       best = -1.;
       for (unsigned int i = lo; i < hi; ++i)
         {
+          // Not behind where the parent leaves its own path (acute side
+          // branches' axes meet the continuing path upstream).
+          if ((A.x[i + 1] - from) * tb <= 0.)
+            continue;
           const Vector                          e   = A.x[i + 1] - A.x[i];
           double                                num = 0., den = 0.;
           std::vector<std::pair<Point, Vector>> deviating;
@@ -274,8 +290,8 @@ namespace kessel::network
           double off = 1e300;
           for (unsigned int i = lo; i <= hi; ++i)
             off = std::min(off, A.x[i].distance(Y));
-          kink =
-            residual < 0.15 * dS && off < 0.15 * dS && Y.distance(S) < 2 * dS;
+          kink = residual < 0.15 * dS && off < 0.15 * dS &&
+                 Y.distance(S) < 2 * dS && (Y - from) * tb > 0.;
           if (kink)
             {
               X  = Y;
@@ -399,9 +415,25 @@ namespace kessel::network
             branch.points.push_back(piece[b].last);
             clean.push_back(false);
           }
+        // A bifurcation point may coincide with a path point.
+        {
+          std::vector<Point> kept;
+          std::vector<bool>  kept_clean;
+          for (std::size_t k = 0; k < branch.points.size(); ++k)
+            if (kept.empty() ||
+                branch.points[k].distance(kept.back()) > 1e-9 * c.h)
+              {
+                kept.push_back(branch.points[k]);
+                kept_clean.push_back(clean[k]);
+              }
+          branch.points = kept;
+          clean         = kept_clean;
+        }
         AssertThrow(branch.points.size() >= 2,
                     dealii::ExcMessage(
-                      "Centreline: two bifurcations too close to separate."));
+                      "Centreline: branch " + std::to_string(b) +
+                      " has no length (two bifurcations, or a bifurcation "
+                      "and a cap, too close to separate)."));
         internal::compute_tangents(branch);
         const double start =
           branch.parent >= 0 ?

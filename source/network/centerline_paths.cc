@@ -121,6 +121,15 @@ namespace kessel::network::internal
           result.outlets.push_back(mesh.faces.at(caps[c]).name);
       }
 
+    for (std::size_t c = 0; c < caps.size(); ++c)
+      for (std::size_t e = 0; e < c; ++e)
+        AssertThrow(centre[c] != centre[e],
+                    dealii::ExcMessage(
+                      "Centreline: the caps '" + mesh.faces.at(caps[e]).name +
+                      "' and '" + mesh.faces.at(caps[c]).name +
+                      "' have the same centre vertex: the mesh is too coarse "
+                      "at them."));
+
     // The edge graph, an edge costing length / d^p.
     std::vector<std::pair<unsigned int, unsigned int>> edges;
     edges.reserve(12 * mesh.n_cells());

@@ -76,8 +76,6 @@ namespace kessel::network
     std::vector<std::array<unsigned int, 3>>                 wall_triangles;
     vtkSmartPointer<vtkUnstructuredGrid>                     grid;
     vtkSmartPointer<vtkStaticCellLocator>                    cells;
-    vtkSmartPointer<vtkPolyData>                             wall;
-    vtkSmartPointer<vtkStaticCellLocator>                    wall_cells;
 
     vtkSmartPointer<vtkGenericCell>        cell;
     vtkSmartPointer<vtkPolyData>           wall_points;
@@ -178,12 +176,6 @@ namespace kessel::network
     AssertThrow(wall_triangles->GetNumberOfCells() > 0,
                 dealii::ExcMessage("The mesh has no wall faces (every face "
                                    "is a cap): name its walls."));
-    locators->wall = vtkSmartPointer<vtkPolyData>::New();
-    locators->wall->SetPoints(points);
-    locators->wall->SetPolys(wall_triangles);
-    locators->wall_cells = vtkSmartPointer<vtkStaticCellLocator>::New();
-    locators->wall_cells->SetDataSet(locators->wall);
-    locators->wall_cells->BuildLocator();
     locators->cell = vtkSmartPointer<vtkGenericCell>::New();
 
     std::vector<bool> on_wall(vertices.size(), false);

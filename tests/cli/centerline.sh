@@ -56,11 +56,13 @@ PY
   { cat "$dir/log"; fail "kessel centerline in mm"; }
 /usr/bin/python3 - "$dir/cl/centerline.vtp" "$dir/mm-centerline.vtp" <<'PY' || fail "the mm centreline is not 10 times the cm one"
 import sys, vtk
-def path(f):
+def largest(f, name):
     r = vtk.vtkXMLPolyDataReader(); r.SetFileName(f); r.Update()
-    return r.GetOutput().GetPointData().GetArray("Path").GetRange()[1]
-cm, mm = path(sys.argv[1]), path(sys.argv[2])
-assert abs(mm / cm - 10) < 1e-3 * 10, (cm, mm)
+    return r.GetOutput().GetPointData().GetArray(name).GetRange()[1]
+for name, power in (("Path", 1), ("MaximumInscribedSphereRadius", 1),
+                    ("CenterlineSectionArea", 2)):
+    cm, mm = largest(sys.argv[1], name), largest(sys.argv[2], name)
+    assert abs(mm / cm / 10**power - 1) < 1e-2, (name, cm, mm)
 PY
 
 # 1D models from VMTK's and from Kessel's centreline: outlet mean pressures.

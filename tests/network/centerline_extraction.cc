@@ -133,8 +133,8 @@ compare(const BuiltinGeometry &g, const double edge_size)
             << computed.branches.size() << " branches ("
             << exact.branches.size() << " exact, one computed branch on each "
             << check(one_each) << ")\n"
-            << "  points off the exact line by <= 5 % of r: "
-            << check(worst_inner <= 0.05) << " (" << inner
+            << "  points off the exact line by <= 2 % of r: "
+            << check(worst_inner <= 0.02) << " (" << inner
             << " points away from caps and bifurcations)\n"
             << "  within a radius of caps and bifurcations, <= 25 % of r: "
             << check(worst_near <= 0.25) << '\n'
@@ -142,8 +142,8 @@ compare(const BuiltinGeometry &g, const double edge_size)
             << '\n'
             << "  mean section area per branch within 2 % of pi r^2: "
             << check(worst_area <= 0.02) << '\n'
-            << "  bifurcation points within one parent radius: "
-            << check(worst_split <= 1.) << '\n';
+            << "  bifurcation points within a tenth of the parent radius: "
+            << check(worst_split <= 0.1) << '\n';
 }
 
 

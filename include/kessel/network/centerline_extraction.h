@@ -26,7 +26,8 @@ namespace kessel::network
     /// Distance between centreline points; 0: a tenth of the median wall
     /// distance along each path.
     double spacing = 0.;
-    /// Passes that move every point to its section's centroid.
+    /// Passes that move every point to the centre of the largest
+    /// inscribed sphere in its normal plane (at least 1).
     unsigned int recentring_passes = 2;
   };
 
@@ -37,8 +38,8 @@ namespace kessel::network
     std::vector<std::string>      outlets;
     std::vector<dealii::Point<3>> bifurcations;
     unsigned int                  points = 0;
-    /// Points whose section is not a clean cross-section (junctions, caps
-    /// cut at an angle), placed by Hermite interpolation between clean ones.
+    /// Points without an inscribed-sphere centre of their own (junctions,
+    /// near caps), placed by Hermite interpolation between centred ones.
     unsigned int interpolated_points = 0;
     double       seconds_paths       = 0.;
     double       seconds_sections    = 0.;
@@ -53,9 +54,9 @@ namespace kessel::network
    *    (a discrete geodesic whose speed favours the medial axis); they
    *    form a tree, and where they part is a bifurcation;
    * 3. each path smoothed and resampled, then every point moved to the
-   *    centroid of its normal section (exact for straight and circular
-   *    vessels), points whose section is not a clean cross-section
-   *    interpolated between clean ones;
+   *    centre of the largest inscribed sphere in its normal plane (the
+   *    medial axis, as VMTK's), points where that has no interior maximum
+   *    (junctions) or near a cap interpolated between centred ones;
    * 4. the bifurcation point where the daughter's axis meets the parent
    *    path, the branches cut there and numbered in flow order, with arc
    *    length, section area, radius (distance to the wall) and tangent.

@@ -18,9 +18,11 @@ namespace kessel::network
    * connected piece of the plane's cut through the lumen that contains the
    * query point, grown from the tetrahedron that holds it across shared
    * faces, so that a plane which also cuts a distant part of a curved
-   * vessel sees only the vessel around the point. Wall distances are exact
-   * (VTK's static cell locator on the wall triangles, caps excluded, so
-   * that the radius does not drop near a cap).
+   * vessel sees only the vessel around the point. Wall distances are to
+   * the wall triangles, caps excluded so that the radius does not drop
+   * near a cap: exact (a Boost R-tree of the triangles) or from the
+   * triangles around the nearest wall vertex (cheaper at a vessel's
+   * centre).
    */
   class MeshSections
   {
@@ -45,8 +47,9 @@ namespace kessel::network
 
     /**
      * The centre of the largest sphere inside the wall whose centre lies in
-     * the plane through @p p with normal @p normal, searched (a compass
-     * search on the wall distance) within half the wall distance of @p p.
+     * the plane through @p p with normal @p normal, searched within the
+     * wall distance of @p p (where the lines through the nearest wall
+     * points meet, then a compass search).
      * This is the medial axis VMTK's centrelines follow, and unlike a
      * section's centroid it is not pulled into a branch whose ostium the
      * plane cuts. The flag is false if the best point lies on the edge of
