@@ -18,56 +18,60 @@
 
 namespace kessel::apps
 {
-  using base::ends_with;
-
-
-  network::VolumeMesh
-  centerline_mesh(const std::string         &input,
-                  const std::string         &surface_file,
-                  const network::FaceTable  &faces,
-                  const network::LengthUnit &unit,
-                  const double               edge_size,
-                  std::ostream              &log)
+  namespace
   {
-    if (network::is_builtin_model(input))
-      {
-        // The defaults of kessel mesh.
-        dealii::ParameterHandler prm;
-        network::BuiltinGeometry::declare_parameters(prm);
-        network::MeshingOptions::declare_parameters(prm);
-        network::BuiltinGeometry geometry;
-        network::MeshingOptions  meshing;
-        geometry.parse_parameters(prm);
-        meshing.parse_parameters(prm);
-        geometry.model = input;
-        // A fifth of the inlet radius unless told.
-        meshing.edge_size = edge_size > 0. ? edge_size : 0.2 * geometry.radius;
-        return network::mesh_builtin(geometry, meshing);
-      }
-    if (ends_with(input, ".vtp") || ends_with(input, ".stl"))
-      {
-        // A faced surface: meshed by gmsh, keeping its triangles.
-        auto surface = network::read_surface(input, faces);
-        network::to_cm(surface, unit);
-        const std::string warning =
-          network::length_unit_warning(surface, unit, input);
-        if (!warning.empty())
-          log << warning << '\n';
-        network::MeshingOptions meshing;
-        meshing.edge_size = edge_size;
-        return network::mesh_surface(surface, meshing);
-      }
-    auto mesh = network::read_volume_mesh(input, surface_file, faces);
-    network::to_cm(mesh, unit);
-    return mesh;
-  }
+    using base::ends_with;
+
+    /// The volume mesh of kessel centerline's input (in cm).
+    network::VolumeMesh
+    centerline_mesh(const std::string         &input,
+                    const std::string         &surface_file,
+                    const network::FaceTable  &faces,
+                    const network::LengthUnit &unit,
+                    const double               edge_size,
+                    std::ostream              &log)
+    {
+      if (network::is_builtin_model(input))
+        {
+          // The defaults of kessel mesh.
+          dealii::ParameterHandler prm;
+          network::BuiltinGeometry::declare_parameters(prm);
+          network::MeshingOptions::declare_parameters(prm);
+          network::BuiltinGeometry geometry;
+          network::MeshingOptions  meshing;
+          geometry.parse_parameters(prm);
+          meshing.parse_parameters(prm);
+          geometry.model = input;
+          // A fifth of the inlet radius unless told.
+          meshing.edge_size =
+            edge_size > 0. ? edge_size : 0.2 * geometry.radius;
+          return network::mesh_builtin(geometry, meshing);
+        }
+      if (ends_with(input, ".vtp") || ends_with(input, ".stl"))
+        {
+          // A faced surface: meshed by gmsh, keeping its triangles.
+          auto surface = network::read_surface(input, faces);
+          network::to_cm(surface, unit);
+          const std::string warning =
+            network::length_unit_warning(surface, unit, input);
+          if (!warning.empty())
+            log << warning << '\n';
+          network::MeshingOptions meshing;
+          meshing.edge_size = edge_size;
+          return network::mesh_surface(surface, meshing);
+        }
+      auto mesh = network::read_volume_mesh(input, surface_file, faces);
+      network::to_cm(mesh, unit);
+      return mesh;
+    }
 
 
-  void
-  log_centerline(const network::Centerline       &centerline,
-                 const network::CenterlineReport &report,
-                 const network::VolumeMesh       &mesh,
-                 std::ostream                    &log);
+    void
+    log_centerline(const network::Centerline       &centerline,
+                   const network::CenterlineReport &report,
+                   const network::VolumeMesh       &mesh,
+                   std::ostream                    &log);
+  } // namespace
 
 
   int
@@ -111,28 +115,31 @@ namespace kessel::apps
   }
 
 
-  void
-  log_centerline(const network::Centerline       &centerline,
-                 const network::CenterlineReport &report,
-                 const network::VolumeMesh       &mesh,
-                 std::ostream                    &log)
+  namespace
   {
-    log << "Centreline of " << mesh.points.size() << " nodes, "
-        << mesh.n_cells() << " tetrahedra: inlet " << report.inlet << ", "
-        << report.outlets.size() << " outlets, " << centerline.branches.size()
-        << " branches, " << report.points << " points ("
-        << report.interpolated_points << " between clean sections), "
-        << std::fixed << std::setprecision(2) << report.seconds_paths
-        << " s paths + " << report.seconds_sections << " s sections\n";
-    for (const auto &b : centerline.branches)
-      {
-        double area = 0.;
-        for (const double A : b.area)
-          area += A / b.area.size();
-        log << "  branch " << std::setw(3) << b.id << "  parent "
-            << std::setw(3) << b.parent << "  length " << std::setprecision(3)
-            << b.length() << " cm  mean area " << area << " cm^2\n";
-      }
-    log << std::defaultfloat;
-  }
+    void
+    log_centerline(const network::Centerline       &centerline,
+                   const network::CenterlineReport &report,
+                   const network::VolumeMesh       &mesh,
+                   std::ostream                    &log)
+    {
+      log << "Centreline of " << mesh.points.size() << " nodes, "
+          << mesh.n_cells() << " tetrahedra: inlet " << report.inlet << ", "
+          << report.outlets.size() << " outlets, " << centerline.branches.size()
+          << " branches, " << report.points << " points ("
+          << report.interpolated_points << " between clean sections), "
+          << std::fixed << std::setprecision(2) << report.seconds_paths
+          << " s paths + " << report.seconds_sections << " s sections\n";
+      for (const auto &b : centerline.branches)
+        {
+          double area = 0.;
+          for (const double A : b.area)
+            area += A / b.area.size();
+          log << "  branch " << std::setw(3) << b.id << "  parent "
+              << std::setw(3) << b.parent << "  length " << std::setprecision(3)
+              << b.length() << " cm  mean area " << area << " cm^2\n";
+        }
+      log << std::defaultfloat;
+    }
+  } // namespace
 } // namespace kessel::apps

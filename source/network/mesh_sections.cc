@@ -7,7 +7,6 @@
 
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
-#include <vtkCellArray.h>
 #include <vtkCellType.h>
 #include <vtkGenericCell.h>
 #include <vtkNew.h>
@@ -141,16 +140,6 @@ namespace kessel::network
     locators->cells->SetDataSet(locators->grid);
     locators->cells->BuildLocator();
 
-    vtkNew<vtkCellArray> wall_triangles;
-    for (unsigned int f = 0; f < mesh.n_boundary_faces(); ++f)
-      {
-        const auto info = mesh.faces.find(mesh.boundary_face_id[f]);
-        if (info != mesh.faces.end() && info->second.type == FaceType::cap)
-          continue;
-        const unsigned int *v      = &mesh.boundary_faces[3 * f];
-        const vtkIdType     ids[3] = {v[0], v[1], v[2]};
-        wall_triangles->InsertNextCell(3, ids);
-      }
     {
       std::vector<std::pair<Box, unsigned int>> boxes;
       for (unsigned int f = 0; f < mesh.n_boundary_faces(); ++f)
@@ -173,18 +162,15 @@ namespace kessel::network
       locators->wall_boxes =
         bgi::rtree<std::pair<Box, unsigned int>, bgi::rstar<16>>(boxes);
     }
-    AssertThrow(wall_triangles->GetNumberOfCells() > 0,
+    AssertThrow(!locators->wall_triangles.empty(),
                 dealii::ExcMessage("The mesh has no wall faces (every face "
                                    "is a cap): name its walls."));
     locators->cell = vtkSmartPointer<vtkGenericCell>::New();
 
     std::vector<bool> on_wall(vertices.size(), false);
-    const vtkIdType  *ids   = nullptr;
-    vtkIdType         n_ids = 0;
-    for (wall_triangles->InitTraversal();
-         wall_triangles->GetNextCell(n_ids, ids);)
-      for (vtkIdType k = 0; k < n_ids; ++k)
-        on_wall[ids[k]] = true;
+    for (const auto &t : locators->wall_triangles)
+      for (const unsigned int v : t)
+        on_wall[v] = true;
     vtkNew<vtkPoints> wall_vertices;
     for (std::size_t i = 0; i < vertices.size(); ++i)
       if (on_wall[i])
