@@ -160,9 +160,24 @@ namespace kessel::network::internal
             {
               const auto [centre, inside] =
                 sections.inscribed_centre(curve.x[i], curve.t[i]);
-              curve.clean[i] = inside;
               if (inside)
                 curve.x[i] = centre;
+              // Where a branch leaves, the normal plane cuts both lumens
+              // and the largest inscribed sphere sits between the axes
+              // (over several radii for an acute branch): such a merged
+              // section, much larger than its inscribed circle, is a
+              // junction point, interpolated. (A point left on the wall,
+              // as on a mesh two cells across whose paths run along wall
+              // vertices, has no inscribed circle to compare with.)
+              curve.clean[i] = inside;
+              if (inside && pass + 1 == options.recentring_passes)
+                {
+                  const auto   cut = sections.cut(curve.x[i], curve.t[i]);
+                  const double d =
+                    sections.nearest_wall_vertex(curve.x[i]).second;
+                  const double r = std::sqrt(cut.area / M_PI);
+                  curve.clean[i] = !(cut.found && r > 1.4 * d && r < 10. * d);
+                }
             }
       }
 

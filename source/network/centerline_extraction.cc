@@ -151,9 +151,9 @@ namespace kessel::network
       // two bifurcations): the parent goes on from its lead.
       const bool before_start =
         exit < piece[b].start || (exit == first && !outside(cp, exit));
-      const Point from = before_start && !piece[b].lead.empty() ?
-                           piece[b].lead.back() :
-                           cp.x[exit];
+      Point from = before_start && !piece[b].lead.empty() ?
+                     piece[b].lead.back() :
+                     cp.x[exit];
       // Nor beyond a child's own bifurcation, on a short child.
       auto last_index = [&](const unsigned int child) {
         const Curve &cc = curves[tree[child].paths[0]];
@@ -214,14 +214,19 @@ namespace kessel::network
         ++hi;
       // X on the segments of A (continuously: the points are a tenth of a
       // radius apart, too coarse for short pieces between side branches).
-      unsigned int iX   = iA;
-      double       sX   = 0.;
-      double       best = -1.;
+      const Point  origin = piece[b].lead.empty() ?
+                              cp.x[std::min(piece[b].start, exit)] :
+                              piece[b].lead.front();
+      unsigned int iX     = iA;
+      double       sX     = 0.;
+      double       best   = -1.;
       for (unsigned int i = lo; i < hi; ++i)
         {
-          // Not behind where the parent leaves its own path (acute side
-          // branches' axes meet the continuing path upstream).
-          if ((A.x[i + 1] - from) * tb <= 0.)
+          // Not behind the parent's start. An acute side branch's axis
+          // meets the continuing path behind the parent's last clean
+          // section (the branch's lumen starts inside the parent's):
+          // the parent is cut back to X below.
+          if ((A.x[i + 1] - origin) * tb <= 0.)
             continue;
           const Vector                          e   = A.x[i + 1] - A.x[i];
           double                                num = 0., den = 0.;
@@ -296,6 +301,36 @@ namespace kessel::network
             {
               X  = Y;
               tX = tb;
+            }
+        }
+
+      // X behind the parent's last clean section: the parent ends at its
+      // last point before X (or, on a short parent with none, X moves to
+      // where the parent leaves its path).
+      if (!kink && (X - from) * tb <= 0.)
+        {
+          unsigned int back = exit;
+          while (back > piece[b].start && (cp.x[back] - X) * tb > -0.5 * cp.h)
+            --back;
+          if (back >= piece[b].start && !before_start &&
+              (cp.x[back] - X) * tb <= -0.5 * cp.h)
+            {
+              exit = back;
+              from = cp.x[back];
+            }
+          else
+            {
+              double best_ahead = 1e300;
+              for (unsigned int i = lo; i < hi; ++i)
+                if ((A.x[i] - from) * tb > 0. &&
+                    A.x[i].distance(X) < best_ahead)
+                  {
+                    best_ahead = A.x[i].distance(X);
+                    iX         = i;
+                    sX         = 0.;
+                  }
+              X  = A.x[iX];
+              tX = A.t[iX];
             }
         }
 
@@ -385,7 +420,8 @@ namespace kessel::network
     // The branches, with their sections at the final points; the points
     // without a clean section (bifurcation zones, cap ends) take the area
     // of the nearest clean ones.
-    Centerline centerline;
+    Centerline          centerline;
+    std::vector<double> far_shapes;
     for (std::size_t b = 0; b < tree.size(); ++b)
       {
         const Curve      &c = curves[tree[b].paths[0]];
@@ -439,7 +475,12 @@ namespace kessel::network
           branch.parent >= 0 ?
             centerline.branches[branch.parent].distance_from_inlet.back() :
             0.;
-        std::vector<int> known;
+        std::vector<int>   known;
+        std::vector<Point> junctions;
+        if (branch.parent >= 0)
+          junctions.push_back(branch.points.front());
+        if (!branch.children.empty())
+          junctions.push_back(branch.points.back());
         for (std::size_t k = 0; k < branch.points.size(); ++k)
           {
             branch.arc_length.push_back(
@@ -454,6 +495,46 @@ namespace kessel::network
             if (clean[k] && is_clean(s, branch.points[k], sections))
               known.push_back(k);
           }
+        // Within five radii of a junction a section may take in part of
+        // the other lumen (an acute branch's lumen starts inside its
+        // parent's) and still look round: there a section may be no more
+        // oval (area over inscribed circle) than the branch is elsewhere.
+        {
+          auto near_junction = [&](const int k) {
+            for (const Point &J : junctions)
+              if (branch.points[k].distance(J) < 5. * sections.wall_distance(J))
+                return true;
+            return false;
+          };
+          auto shape = [&](const int k) {
+            return branch.area[k] / (M_PI * std::pow(branch.radius[k], 2));
+          };
+          std::vector<double> far;
+          for (const int k : known)
+            if (!near_junction(k))
+              far.push_back(shape(k));
+          // A branch short enough to be all junction zone: the shapes of
+          // the branches before it.
+          if (far.empty())
+            far = far_shapes;
+          else
+            far_shapes.insert(far_shapes.end(), far.begin(), far.end());
+          double typical = 1.;
+          if (!far.empty())
+            {
+              std::nth_element(far.begin(),
+                               far.begin() + far.size() / 2,
+                               far.end());
+              typical = far[far.size() / 2];
+            }
+          known.erase(std::remove_if(known.begin(),
+                                     known.end(),
+                                     [&](const int k) {
+                                       return near_junction(k) &&
+                                              shape(k) > 1.05 * typical;
+                                     }),
+                      known.end());
+        }
         for (std::size_t k = 0; k < branch.points.size(); ++k)
           if (known.empty())
             branch.area[k] = M_PI * std::pow(branch.radius[k], 2);
