@@ -38,7 +38,8 @@ for ax, (i, j, names) in zip(axes, ((0, 2, "x, z"), (1, 2, "y, z"))):
     ax.set_ylabel("z [cm]")
 axes[0].legend(loc="lower left", fontsize=8, markerscale=4)
 figure.suptitle("SimVascular demo aorta: Kessel's and VMTK's centrelines\n"
-                "(away from caps and bifurcation 99 % of Kessel's points within "
-                "10 % of the radius of VMTK's line, all within 12 %)")
+                "(away from caps and bifurcation 99 % of Kessel's points "
+                "within 10 %\nof the radius of VMTK's line, all within 12 %)",
+                fontsize=11)
 figure.tight_layout()
 figure.savefig(sys.argv[4], dpi=110)
