@@ -1,6 +1,7 @@
 #!/bin/sh
 # kessel centerline (issue 19): its cost on the built-in aorta meshed at
-# 0.1 cm (127,304 nodes), and kessel pipeline on the SimVascular demo aorta
+# 0.1 cm (127,304 nodes), its branches on a tree of 8 outlets with acute
+# side branches, and kessel pipeline on the SimVascular demo aorta
 # (parameters/pipeline-demo-aorta.prm, 1d+newton) with VMTK's centreline
 # and with none (Kessel's own, computed by the run): the cycle counts and
 # the 1D outlet mean pressures of the two. The two pipelines run at once,
@@ -17,6 +18,23 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 "$kessel" mesh aorta --edge-size 0.1 --output aorta-mesh > /dev/null
 /usr/bin/time -f "wall %e s, peak %M KB" "$kessel" centerline aorta-mesh \
   --output aorta-centerline.vtp 2>&1 | grep -E "^Centreline|^wall"
+
+# A tree of 8 outlets with short acute side branches (exact: trunk pieces
+# 1.5 cm, side branches 2 cm of area 0.196 cm^2).
+cat > tree.prm <<'EOF'
+subsection Built-in model
+  set Model           = tree
+  set Tree outlets    = 8
+  set Length          = 12
+  set Radius          = 0.5
+  set Daughter radius = 0.25
+  set Daughter length = 2
+  set Angle           = 30
+end
+EOF
+"$kessel" mesh tree --parameters tree.prm --edge-size 0.07 --output tree-mesh > /dev/null
+/usr/bin/time -f "wall %e s, peak %M KB" "$kessel" centerline tree-mesh \
+  --output tree-centerline.vtp 2>&1 | grep -E "^Centreline|^  branch|^wall"
 
 sed -e "s|\.\./data/|$source_dir/data/|g" \
     -e "s|^set Output directory.*|set Output directory = vmtk|" \

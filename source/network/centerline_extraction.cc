@@ -185,6 +185,38 @@ namespace kessel::network
                angle(entry_tangent[k], tb) < angle(entry_tangent[c0], tb)))
             c0 = k;
         }
+      // A side child's path may share the continuing child's lumen past
+      // the parting point (an acute branch), its planes cutting that lumen
+      // obliquely and looking clean: its first section is outside it.
+      {
+        const Curve &cA = curves[tree[branch.children[c0]].paths[0]];
+        for (std::size_t k = 0; k < branch.children.size(); ++k)
+          if (k != c0)
+            {
+              const Curve       &cc = curves[tree[branch.children[k]].paths[0]];
+              const unsigned int limit = last_index(branch.children[k]);
+              auto               inside_continuing = [&](const Point &p) {
+                double       best = 1e300;
+                unsigned int j    = 0;
+                for (unsigned int m = 0; m < cA.x.size(); ++m)
+                  if (cA.x[m].distance(p) < best)
+                    {
+                      best = cA.x[m].distance(p);
+                      j    = m;
+                    }
+                return best < sections.wall_distance(cA.x[j]);
+              };
+              unsigned int i = entry[k];
+              while (i < limit &&
+                     (!outside(cc, i) || inside_continuing(cc.x[i])))
+                ++i;
+              if (i != entry[k])
+                {
+                  entry[k]         = i;
+                  entry_tangent[k] = clean_tangent(cc, i, 1, 0.5 * dS);
+                }
+            }
+      }
       // The side branches' axes as lines from a child radius further on:
       // a branch's axis bends near an ostium in a sloping wall.
       std::vector<Point> line_point(entry.size());
