@@ -507,12 +507,17 @@ namespace kessel::network
           branch.parent >= 0 ?
             centerline.branches[branch.parent].distance_from_inlet.back() :
             0.;
-        std::vector<int>   known;
-        std::vector<Point> junctions;
+        std::vector<int> known;
+        // The branch's junctions and the five radii around each (below).
+        std::vector<std::pair<Point, double>> junctions;
         if (branch.parent >= 0)
-          junctions.push_back(branch.points.front());
+          junctions.emplace_back(branch.points.front(),
+                                 5. * sections.wall_distance(
+                                        branch.points.front()));
         if (!branch.children.empty())
-          junctions.push_back(branch.points.back());
+          junctions.emplace_back(branch.points.back(),
+                                 5. * sections.wall_distance(
+                                        branch.points.back()));
         for (std::size_t k = 0; k < branch.points.size(); ++k)
           {
             branch.arc_length.push_back(
@@ -533,8 +538,8 @@ namespace kessel::network
         // oval (area over inscribed circle) than the branch is elsewhere.
         {
           auto near_junction = [&](const int k) {
-            for (const Point &J : junctions)
-              if (branch.points[k].distance(J) < 5. * sections.wall_distance(J))
+            for (const auto &[J, zone] : junctions)
+              if (branch.points[k].distance(J) < zone)
                 return true;
             return false;
           };

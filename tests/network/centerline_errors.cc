@@ -7,38 +7,14 @@
 #include <kessel/network/builtin_models.h>
 #include <kessel/network/centerline_extraction.h>
 
-#include <functional>
+#include "expect_error.h"
+
 #include <iostream>
 
 using namespace kessel::network;
 
 namespace
 {
-  /// Runs @p f and prints the message of the exception it throws.
-  void
-  expect_error(const std::string &what, const std::function<void()> &f)
-  {
-    try
-      {
-        f();
-        std::cout << what << ": no error\n";
-      }
-    catch (const dealii::ExceptionBase &e)
-      {
-        const std::string message = e.what();
-        const auto        start   = message.find("Additional information:");
-        std::string       text    = message.substr(start + 24);
-        text                      = text.substr(0, text.find("\n\nStacktrace"));
-        for (char &c : text)
-          if (c == '\n')
-            c = ' ';
-        while (text.find("  ") != std::string::npos)
-          text.replace(text.find("  "), 2, " ");
-        std::cout << what << ": " << text.substr(text.find_first_not_of(' '))
-                  << '\n';
-      }
-  }
-
   /// @p b appended to @p a, moved by @p shift, its faces renumbered past
   /// @p a's and their names given @p suffix.
   VolumeMesh

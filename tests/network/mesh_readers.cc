@@ -8,6 +8,7 @@
 #include <kessel/network/surface.h>
 #include <kessel/network/volume_mesh.h>
 
+#include "expect_error.h"
 #include <gmsh.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -36,31 +37,6 @@ summary(const VolumeMesh &mesh)
               << ": " << f.n_triangles << " triangles, area " << f.area
               << " cm^2\n";
   std::cout << std::defaultfloat;
-}
-
-template <typename F>
-void
-expect_error(const std::string &what, const F &f)
-{
-  try
-    {
-      f();
-      std::cout << what << ": no error\n";
-    }
-  catch (const dealii::ExceptionBase &e)
-    {
-      const std::string message = e.what();
-      const auto        start   = message.find("Additional information:");
-      std::string       text    = message.substr(start + 24);
-      text                      = text.substr(0, text.find("\n\nStacktrace"));
-      for (char &c : text)
-        if (c == '\n')
-          c = ' ';
-      while (text.find("  ") != std::string::npos)
-        text.replace(text.find("  "), 2, " ");
-      std::cout << what << ": " << text.substr(text.find_first_not_of(' '))
-                << '\n';
-    }
 }
 
 int
