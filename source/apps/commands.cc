@@ -169,11 +169,13 @@ namespace kessel::apps
        "geometry -> 1D -> mapped initial condition -> 3D until periodic -> "
        "report",
        {"kessel pipeline FILE.prm [--initial-condition "
-        "zero|steady|1d|zero+newton|steady+newton|1d+newton|compare] "
-        "[--resume]"},
+        "zero|steady|1d[+stokes][+calibrated][+newton]|zero+newton|"
+        "steady+newton|compare] [--resume]"},
        "Meshes the geometry, builds the centreline's 1D model and runs it "
-       "to its periodic state, maps it onto the mesh and runs 3D until "
-       "periodic, for one start or all six (compare); report/ with "
+       "to its periodic state, maps it onto the mesh (+stokes: and makes "
+       "the mapped velocity divergence free; +calibrated: with capacitors "
+       "charged for the 3D model's steady flow split) and runs 3D until "
+       "periodic, for one start or eight (compare); report/ with "
        "convergence.csv, cycles.csv, stages.csv, summary.md and plots. "
        "Each start's <start>/stage.json records its state for --resume.",
        {{"--initial-condition",

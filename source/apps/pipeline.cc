@@ -29,12 +29,20 @@ namespace kessel::apps
     prm.declare_entry("Initial condition",
                       "1d",
                       dealii::Patterns::Selection(
-                        "zero|steady|1d|zero+newton|steady+newton|1d+newton|"
-                        "compare"),
+                        "zero|steady|1d|1d+stokes|1d+calibrated|"
+                        "1d+stokes+calibrated|zero+newton|steady+newton|"
+                        "1d+newton|1d+stokes+newton|1d+calibrated+newton|"
+                        "1d+stokes+calibrated+newton|compare"),
                       "The 3D run's start (see Navier-Stokes / Initial "
-                      "condition; +newton: with the surrogate-Newton outlet "
-                      "state acceleration), or compare: all six in turn on "
-                      "the same mesh, with report/convergence.csv.");
+                      "condition; 1d: the mapped 1D velocity as it is, "
+                      "+stokes: made divergence free by the Stokes "
+                      "projection; +calibrated: capacitors charged for the "
+                      "3D model's flow split from a steady 3D solve (Pressure "
+                      "calibration = steady); +newton: with the "
+                      "surrogate-Newton outlet state acceleration), or "
+                      "compare: zero, steady, 1d, 1d+stokes, 1d+calibrated "
+                      "and zero, steady and 1d +newton in turn on the same "
+                      "mesh, with report/convergence.csv.");
     prm.declare_entry("Plots",
                       "true",
                       dealii::Patterns::Bool(),
@@ -157,7 +165,8 @@ namespace kessel::apps
     AssertThrow(!arguments.empty(),
                 dealii::ExcMessage("usage: kessel pipeline FILE.prm "
                                    "[--initial-condition "
-                                   "zero|steady|1d|compare]"));
+                                   "zero|steady|1d[+stokes][+calibrated]"
+                                   "[+newton]|compare]"));
     return base::in_context_of(arguments[0],
                                [&]() { return run_pipeline(arguments, log); });
   }
@@ -183,7 +192,8 @@ namespace kessel::apps
       AssertThrow(!arguments.empty(),
                   dealii::ExcMessage("usage: kessel pipeline FILE.prm "
                                      "[--initial-condition "
-                                     "zero|steady|1d|compare]"));
+                                     "zero|steady|1d[+stokes][+calibrated]"
+                                     "[+newton]|compare]"));
       const Arguments a = parse_arguments(arguments, "pipeline");
       AssertThrow(a.positional.size() == 1,
                   dealii::ExcMessage("usage: kessel pipeline FILE.prm "
@@ -199,14 +209,27 @@ namespace kessel::apps
         choice = prm.get("Initial condition");
       const bool plots = prm.get_bool("Plots");
       prm.leave_subsection();
-      const std::vector<std::string> all = {
-        "zero", "steady", "1d", "zero+newton", "steady+newton", "1d+newton"};
+      const std::vector<std::string> all    = {"zero",
+                                               "steady",
+                                               "1d",
+                                               "1d+stokes",
+                                               "1d+calibrated",
+                                               "zero+newton",
+                                               "steady+newton",
+                                               "1d+newton"};
+      const std::vector<std::string> others = {"1d+stokes+calibrated",
+                                               "1d+stokes+newton",
+                                               "1d+calibrated+newton",
+                                               "1d+stokes+calibrated+newton"};
       AssertThrow(choice == "compare" ||
-                    std::find(all.begin(), all.end(), choice) != all.end(),
+                    std::find(all.begin(), all.end(), choice) != all.end() ||
+                    std::find(others.begin(), others.end(), choice) !=
+                      others.end(),
                   dealii::ExcMessage(
                     "kessel pipeline: the initial condition '" + choice +
-                    "' is not zero, steady, 1d (each "
-                    "optionally +newton) or compare."));
+                    "' is not zero, steady, 1d (1d optionally +stokes, "
+                    "then optionally +calibrated; each optionally +newton) "
+                    "or compare."));
       AssertThrow(prm.get("Model") == "navier-stokes",
                   dealii::ExcMessage("kessel pipeline: " + filename +
                                      " must set Model = navier-stokes."));
@@ -247,14 +270,26 @@ namespace kessel::apps
           ThreeDRun         this_run = run;
           const std::size_t plus     = condition.find('+');
           this_run.initial_condition = condition.substr(0, plus);
+          const auto has             = [&](const std::string &option) {
+            return condition.find("+" + option) != std::string::npos;
+          };
           this_run.outlet_acceleration =
-            plus == std::string::npos ? "none" : "surrogate-newton";
+            has("newton") ? "surrogate-newton" : "none";
+          this_run.projection  = has("stokes") ? "stokes" : "none";
+          this_run.calibration = has("calibrated") ? "steady" : "none";
           print << "=== kessel pipeline, start " << index + 1 << " of "
                 << conditions.size() << ": 3D run from the " << condition
                 << " initial condition (" << base_directory << "/" << condition
                 << "); stages: mesh, "
                 << (this_run.initial_condition == "1d" ?
-                      "centreline, 1D model, periodic 1D, map, " :
+                      std::string("centreline, 1D model, periodic 1D, ") +
+                        (this_run.calibration == "steady" ?
+                           "steady solve for the calibration, " :
+                           "") +
+                        "map, " +
+                        (this_run.projection == "stokes" ?
+                           "Stokes projection, " :
+                           "") :
                     this_run.initial_condition == "steady" ? "steady solve, " :
                                                              "")
                 << "3D until periodic ===\n";
@@ -265,6 +300,8 @@ namespace kessel::apps
           prm.set("Outlet state acceleration", this_run.outlet_acceleration);
           prm.enter_subsection("Initial condition");
           prm.set("Type", this_run.initial_condition);
+          prm.set("Projection", this_run.projection);
+          prm.set("Pressure calibration", this_run.calibration);
           prm.leave_subsection();
           prm.leave_subsection();
           prm.enter_subsection("Pipeline");

@@ -16,6 +16,7 @@
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -34,12 +35,15 @@ namespace kessel::apps
       /// The states of the other outlet networks (coronaries), in the
       /// order of their cap names.
       std::vector<double> network_states;
+      /// The 1D outlets' mean flows over the periodic cycle (cm^3/s), in
+      /// the order of the capacitors.
+      std::vector<double> mean_flows;
 
       template <class Archive>
       void
       serialize(Archive &archive, const unsigned int)
       {
-        archive &parameters &values &capacitors &network_states;
+        archive &parameters &values &capacitors &network_states &mean_flows;
       }
     };
 
@@ -163,6 +167,27 @@ namespace kessel::apps
                       "own from the volume mesh (kessel centerline, inlet "
                       "the Inflow face), written to <Output "
                       "directory>/centerline.vtp.");
+    prm.declare_entry(
+      "Projection",
+      "stokes",
+      dealii::Patterns::Selection("none|stokes"),
+      "For Type = 1d: stokes makes the mapped velocity divergence free "
+      "before the first step, by one implicit Stokes step of the run's "
+      "time step with the run's walls, inflow and outlet couplings (close "
+      "to the nearest such field; the outlet states and the mapped "
+      "pressure are kept); none starts from the mapped field, which the "
+      "first step then projects with a pressure spike.");
+    prm.declare_entry(
+      "Pressure calibration",
+      "none",
+      dealii::Patterns::Selection("none|steady"),
+      "For Type = 1d: steady runs one steady 3D solve at the mean inflow "
+      "(as Type = steady) and moves each RCR capacitor's charge by "
+      "Rd (Q_3D - Q_1D), the difference between the 3D model's steady "
+      "outlet flow and the 1D model's mean outlet flow over its periodic "
+      "cycle (cm^3/s): the mean capacitor pressure of a periodic RCR is "
+      "Pd + Rd mean(Q), and the 1D model lacks the 3D model's junction and "
+      "curvature losses, which set its flow split. Costs the steady solve.");
     prm.declare_entry("1D periodicity tolerance",
                       "0.001",
                       dealii::Patterns::Double(0., 1.),
@@ -210,6 +235,8 @@ namespace kessel::apps
     prm.enter_subsection("Initial condition");
     initial_condition = prm.get("Type");
     centerline_file   = prm.get("Centerline file");
+    projection        = prm.get("Projection");
+    calibration       = prm.get("Pressure calibration");
     if (!centerline_file.empty())
       centerline_file = base::resolve_path(centerline_file, directory);
     oned_tolerance       = prm.get_double("1D periodicity tolerance");
@@ -249,6 +276,71 @@ namespace kessel::apps
 
 
 
+  initial::SteadyStart
+  ThreeDRun::steady_solve(Simulation &simulation, std::ostream &log) const
+  {
+    auto                   &solver = *simulation.solver;
+    const auto             &faces  = simulation.mesh.serial.faces;
+    const base::TimeSeries &table  = inflow_table;
+    const double            mean   = mean_flow(table);
+    // The solver's outward-normal convention: inflow is negative.
+    const threed::FlowWaveform waveform(
+      base::TimeSeries(inflow_positive_into_model ? -mean : mean), false, 0);
+    auto steady_inflow_profile =
+      std::make_shared<threed::InflowProfile>(simulation.mesh.serial,
+                                              simulation.inlet_id,
+                                              profile == "plug" ?
+                                                threed::ProfileType::plug :
+                                                threed::ProfileType::parabolic,
+                                              waveform,
+                                              flow.density,
+                                              flow.viscosity);
+    std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> steady;
+    for (const auto &[id, model] : simulation.outlets)
+      if (auto *rcr = dynamic_cast<coupling::RCROutlet *>(model.get()))
+        steady[id] = std::make_shared<coupling::ResistanceOutlet>(
+          base::TimeSeries(rcr->parameters.proximal_resistance +
+                           rcr->parameters.distal_resistance),
+          base::TimeSeries(rcr->parameters.mean_distal_pressure()));
+      else if (auto *network =
+                 dynamic_cast<coupling::LinearNetworkOutlet *>(model.get()))
+        {
+          // A network at constant flow: its DC resistance and pressure.
+          const auto  &l  = network->system;
+          const auto   s  = l.sources_at(0.);
+          const double P0 = l.output(l.steady_state(0., s), 0., s);
+          const double P1 = l.output(l.steady_state(1., s), 1., s);
+          steady[id]      = std::make_shared<coupling::ResistanceOutlet>(
+            base::TimeSeries(P1 - P0), base::TimeSeries(P0));
+        }
+      else
+        AssertThrow(
+          dynamic_cast<coupling::LumpedOutlet *>(model.get()) == nullptr,
+          dealii::ExcMessage(
+            "Initial condition steady: the outlet '" + faces.at(id).name +
+            "' is a nonlinear LPN network (valves, stenosis terms), "
+            "which has no steady resistance; start from zero, or from 1d "
+            "without Pressure calibration."));
+    initial::SteadyStartOptions options;
+    options.time_step = steady_time_step > 0. ? steady_time_step :
+                        table.is_constant()   ? 1. :
+                                                table.period();
+    options.max_steps = steady_maximum_steps;
+    options.tolerance = steady_tolerance;
+    log << "Initial condition: steady flow " << std::abs(mean) << " cm^3/s\n";
+    return initial::steady_start(solver,
+                                 steady_inflow_profile,
+                                 steady,
+                                 simulation.inflow,
+                                 simulation.outlets,
+                                 simulation.inlet_id,
+                                 flow.time_step,
+                                 options,
+                                 log);
+  }
+
+
+
   std::map<std::string, double>
   ThreeDRun::apply_initial_condition(Simulation   &simulation,
                                      std::ostream &log) const
@@ -277,63 +369,7 @@ namespace kessel::apps
 
     if (initial_condition == "steady")
       {
-        const base::TimeSeries &table = inflow_table;
-        const double            mean  = mean_flow(table);
-        // The solver's outward-normal convention: inflow is negative.
-        const threed::FlowWaveform waveform(
-          base::TimeSeries(inflow_positive_into_model ? -mean : mean),
-          false,
-          0);
-        auto steady_inflow_profile = std::make_shared<threed::InflowProfile>(
-          simulation.mesh.serial,
-          simulation.inlet_id,
-          profile == "plug" ? threed::ProfileType::plug :
-                              threed::ProfileType::parabolic,
-          waveform,
-          flow.density,
-          flow.viscosity);
-        std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> steady;
-        for (const auto &[id, model] : simulation.outlets)
-          if (auto *rcr = dynamic_cast<coupling::RCROutlet *>(model.get()))
-            steady[id] = std::make_shared<coupling::ResistanceOutlet>(
-              base::TimeSeries(rcr->parameters.proximal_resistance +
-                               rcr->parameters.distal_resistance),
-              base::TimeSeries(rcr->parameters.mean_distal_pressure()));
-          else if (auto *network =
-                     dynamic_cast<coupling::LinearNetworkOutlet *>(model.get()))
-            {
-              // A network at constant flow: its DC resistance and pressure.
-              const auto  &l  = network->system;
-              const auto   s  = l.sources_at(0.);
-              const double P0 = l.output(l.steady_state(0., s), 0., s);
-              const double P1 = l.output(l.steady_state(1., s), 1., s);
-              steady[id]      = std::make_shared<coupling::ResistanceOutlet>(
-                base::TimeSeries(P1 - P0), base::TimeSeries(P0));
-            }
-          else
-            AssertThrow(
-              dynamic_cast<coupling::LumpedOutlet *>(model.get()) == nullptr,
-              dealii::ExcMessage(
-                "Initial condition steady: the outlet '" + faces.at(id).name +
-                "' is a nonlinear LPN network (valves, stenosis terms), "
-                "which has no steady resistance; start from zero or 1d."));
-        initial::SteadyStartOptions options;
-        options.time_step = steady_time_step > 0. ? steady_time_step :
-                            table.is_constant()   ? 1. :
-                                                    table.period();
-        options.max_steps = steady_maximum_steps;
-        options.tolerance = steady_tolerance;
-        log << "Initial condition: steady flow " << std::abs(mean)
-            << " cm^3/s\n";
-        const auto result = initial::steady_start(solver,
-                                                  steady_inflow_profile,
-                                                  steady,
-                                                  simulation.inflow,
-                                                  simulation.outlets,
-                                                  simulation.inlet_id,
-                                                  flow.time_step,
-                                                  options,
-                                                  log);
+        const auto result = steady_solve(simulation, log);
         // Charge each capacitor to its steady pressure Pd + Rd Q (every
         // state of an outlet network to its steady state at Q).
         for (const auto &[id, model] : simulation.outlets)
@@ -367,7 +403,7 @@ namespace kessel::apps
                "1D start hands over linear outlets' states only)\n";
     const auto         &serial = simulation.mesh.serial;
     std::vector<double> values(4 * serial.points.size());
-    std::vector<double> capacitors(rcrs.size());
+    std::vector<double> capacitors(rcrs.size()), mean_flows(rcrs.size());
     std::vector<double> network_states(n_network_states);
     base::on_root(comm, [&]() {
       const auto options = oned_start_options();
@@ -379,6 +415,7 @@ namespace kessel::apps
           record.parameters == base::fingerprint(used_parameters) &&
           record.values.size() == values.size() &&
           record.capacitors.size() == capacitors.size() &&
+          record.mean_flows.size() == mean_flows.size() &&
           record.network_states.size() == network_states.size())
         {
           log << "Initial condition: the 1D start in " << record_file
@@ -386,6 +423,7 @@ namespace kessel::apps
                  "the interrupted run), not recomputed\n";
           values         = record.values;
           capacitors     = record.capacitors;
+          mean_flows     = record.mean_flows;
           network_states = record.network_states;
           return;
         }
@@ -408,6 +446,8 @@ namespace kessel::apps
                       dealii::ExcMessage("Initial condition: the 1D model "
                                          "has no RCR outlet '" +
                                          name + "'."));
+          const auto q    = start.mean_outlet_flows.find(name);
+          mean_flows[k]   = q != start.mean_outlet_flows.end() ? q->second : 0.;
           capacitors[k++] = p->second;
         }
       // Every state of a coronary (or other linear network) outlet from
@@ -427,6 +467,7 @@ namespace kessel::apps
       record.parameters     = base::fingerprint(used_parameters);
       record.values         = values;
       record.capacitors     = capacitors;
+      record.mean_flows     = mean_flows;
       record.network_states = network_states;
       base::write_record_file(record_file, base::serialise(record));
       // The record replaces the 1D run's checkpoints.
@@ -434,6 +475,33 @@ namespace kessel::apps
     });
     MPI_Bcast(values.data(), values.size(), MPI_DOUBLE, 0, comm);
     MPI_Bcast(capacitors.data(), capacitors.size(), MPI_DOUBLE, 0, comm);
+    MPI_Bcast(mean_flows.data(), mean_flows.size(), MPI_DOUBLE, 0, comm);
+    // The calibration: the 3D model's own mean flow split, from a steady
+    // solve at the mean inflow, corrects each capacitor's charge by
+    // Rd (Q_3D - Q_1D). On a periodic RCR cycle the mean capacitor pressure
+    // is Pd + Rd mean(Q), so a 1D model whose junction and curvature losses
+    // differ from the 3D model's charges the capacitors for its own split.
+    std::map<std::string, double> calibration_shift;
+    if (calibration == "steady")
+      {
+        const auto steady = steady_solve(simulation, log);
+        AssertThrow(steady.converged,
+                    dealii::ExcMessage(
+                      "Initial condition: the steady solve of the Pressure "
+                      "calibration did not converge in its Steady maximum "
+                      "steps (" +
+                      std::to_string(steady.steps) +
+                      "); raise them, or set Pressure calibration = none."));
+        unsigned int k = 0;
+        for (const auto &[name, rcr] : rcrs)
+          {
+            const auto &names = solver.cap_names();
+            const auto  c =
+              std::find(names.begin(), names.end(), name) - names.begin();
+            calibration_shift[name] = rcr->parameters.distal_resistance *
+                                      (steady.flows[c] - mean_flows[k++]);
+          }
+      }
     MPI_Bcast(
       network_states.data(), network_states.size(), MPI_DOUBLE, 0, comm);
     std::vector<dealii::Tensor<1, 4>> fields(serial.points.size());
@@ -445,6 +513,17 @@ namespace kessel::apps
     for (const auto &[name, rcr] : rcrs)
       {
         pc[name] = capacitors[k++];
+        if (calibration_shift.count(name))
+          {
+            log << "Initial condition: calibration of " << name
+                << ": 3D steady flow minus the 1D mean flow " << std::fixed
+                << std::setprecision(4)
+                << calibration_shift[name] / rcr->parameters.distal_resistance
+                << " cm^3/s, capacitor " << std::setprecision(1) << pc[name]
+                << " -> " << pc[name] + calibration_shift[name] << " dyn/cm^2\n"
+                << std::defaultfloat;
+            pc[name] += calibration_shift[name];
+          }
         rcr->set_capacitor_pressure(pc[name]);
       }
     k = 0;
@@ -459,6 +538,42 @@ namespace kessel::apps
            "mesh; capacitor pressures"
         << (networks.empty() ? "" : " and outlet network states")
         << " from the 1D outlets\n";
+    if (projection == "stokes")
+      {
+        const auto r        = solver.project_velocity();
+        const auto relative = [](const double a, const double b) {
+          return b > 0. ? a / b : 0.;
+        };
+        if (!r.converged)
+          log << "Initial condition: the Stokes projection of the mapped "
+                 "velocity failed ("
+              << r.failure << "); the run starts from the mapped field\n";
+        else
+          {
+            double sum = 0., change = 0.;
+            for (std::size_t k = 0; k < r.flows_before.size(); ++k)
+              {
+                sum += r.flows_before[k];
+                change =
+                  std::max(change,
+                           std::abs(r.flows_after[k] - r.flows_before[k]));
+              }
+            log << "Initial condition: Stokes projection of the mapped "
+                   "velocity, ||div u|| / ||grad u|| "
+                << std::scientific << std::setprecision(2)
+                << relative(r.before.divergence, r.before.gradient) << " -> "
+                << relative(r.after.divergence, r.after.gradient) << " (weak "
+                << relative(r.before.weak_divergence, r.before.gradient)
+                << " -> " << relative(r.after.weak_divergence, r.after.gradient)
+                << ")"
+                << ", largest cap flow change " << change
+                << " cm^3/s (the mapped cap flows summed to " << sum << "), "
+                << std::defaultfloat << r.newton_iterations << " Newton, "
+                << r.linear_iterations << " FGMRES iterations, " << std::fixed
+                << std::setprecision(2) << r.wall_time << " s\n"
+                << std::defaultfloat;
+          }
+      }
     return pc;
   }
 } // namespace kessel::apps

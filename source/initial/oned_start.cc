@@ -52,6 +52,10 @@ namespace kessel::initial
       summary.periodicity != nullptr && summary.periodicity->converged;
     start.capacitor_pressures = summary.final_capacitor_pressures;
     start.outlet_states       = summary.final_outlet_states;
+    if (summary.periodicity != nullptr)
+      for (const auto &o : summary.periodicity->outlets)
+        if (!o.cycles.empty())
+          start.mean_outlet_flows[o.name] = o.cycles.back().mean_flow;
 
     timer.restart();
     start.map         = map_centerline(mesh, centerline);

@@ -45,13 +45,17 @@ namespace kessel::threed
             p_value += phi[a] * local_current(dof[a][3]);
             grad_p += local_current(dof[a][3]) * grad_phi[a];
           }
+        // The advecting velocity (none for Stokes).
+        const dealii::Tensor<1, 3> u_adv = k.convection ? u : 0. * u;
+        const dealii::Tensor<2, 3> grad_u_adv =
+          k.convection ? grad_u : 0. * grad_u;
         for (unsigned int a = 0; a < nv; ++a)
-          u_grad_phi[a] = u * grad_phi[a];
+          u_grad_phi[a] = u_adv * grad_phi[a];
         const auto   g = element_metric(fe_values.inverse_jacobian(q), simplex);
         const double tau_m =
-          tau_momentum(g, u, rho, mu, dt, k.c_inverse, k.c_time);
+          tau_momentum(g, u_adv, rho, mu, dt, k.c_inverse, k.c_time);
         const double               tau_c   = tau_continuity(g, tau_m);
-        const dealii::Tensor<1, 3> inertia = rho * (u_t + grad_u * u);
+        const dealii::Tensor<1, 3> inertia = rho * (u_t + grad_u * u_adv);
         const dealii::Tensor<1, 3> r_m     = inertia + grad_p;
         const double               div_u   = dealii::trace(grad_u);
         const dealii::Tensor<2, 3> strain =
@@ -80,8 +84,10 @@ namespace kessel::threed
         //   r_M,c dphi_a/dx_e + tau_C cf dphi_a/dx_c dphi_b/dx_e
         //   + delta_ce w_a rho (cm phi_b + cf u . grad phi_b),
         // w_a = phi_a + tau_M rho u . grad phi_a (Galerkin + SUPG).
-        const dealii::Tensor<2, 3> k_conv = (rho * cf * JxW) * grad_u;
-        const dealii::Tensor<1, 3> r_supg = (tau_m * rho * cf * JxW) * r_m;
+        const dealii::Tensor<2, 3> k_conv = (rho * cf * JxW) * grad_u_adv;
+        // The SUPG test function's derivative (Navier-Stokes only).
+        const dealii::Tensor<1, 3> r_supg =
+          (k.convection ? tau_m * rho * cf * JxW : 0.) * r_m;
         const double c_visc = cf * mu * JxW, c_lsic = tau_c * cf * JxW;
         const double c_pspg = tau_m * JxW;
         for (unsigned int a = 0; a < nv; ++a)
@@ -92,7 +98,7 @@ namespace kessel::threed
             const dealii::Tensor<1, 3> lsic_a = c_lsic * ga;
             // PSPG row: tau_M rho cf sum_c dphi_a/dx_c du_c/dx_e.
             const dealii::Tensor<1, 3> pspg_a =
-              (tau_m * rho * cf * JxW) * (ga * grad_u);
+              (tau_m * rho * cf * JxW) * (ga * grad_u_adv);
             for (unsigned int b = 0; b < nv; ++b)
               {
                 const auto  &gb   = grad_phi[b];

@@ -362,6 +362,7 @@ namespace kessel::threed
     coefficients.c_time            = p.c_time;
     coefficients.symmetric_viscous = p.symmetric_viscous;
     coefficients.simplex           = d->mesh.simplex;
+    coefficients.convection        = !d->stokes;
 
     dealii::FEValues<3>    fe_values(*d->mapping,
                                   *d->fe,
@@ -383,7 +384,7 @@ namespace kessel::threed
     // (not on a closed loop's inlet, where the flow enters by design).
     std::set<dealii::types::boundary_id> outlet_ids;
     for (const internal::Cap &cap : d->caps)
-      if (cap.coupled() && p.backflow > 0. &&
+      if (cap.coupled() && p.backflow > 0. && !d->stokes &&
           !(cap.network_face >= 0 && d->network->feeds_model(cap.network_face)))
         outlet_ids.insert(cap.id);
     dealii::FEFaceValues<3>                      face_values(*d->mapping,

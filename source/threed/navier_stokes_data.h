@@ -145,6 +145,9 @@ namespace kessel::threed
     /// Point evaluation (built on first use).
     mutable std::unique_ptr<PointValues> point_values;
     unsigned int                         output_count = 0;
+    /// The Stokes equations (project_velocity): no convection, SUPG or
+    /// backflow terms.
+    bool stokes = false;
     /// Step recovery: the substeps per step after a failed step, and the
     /// good steps taken with them since (step_recovery.cc).
     unsigned int substeps = 1, good_steps = 0;

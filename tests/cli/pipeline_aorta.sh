@@ -6,7 +6,10 @@
 # - the 1D-mapped start reaches an asymptotic error <= 1 % in at most 2
 #   cycles and the steady start needs more (measured: 1 and 2, with the 1D
 #   model's walls 10 times stiffer than Olufsen's, the default for a rigid
-#   3D model: see doc/initial.md); the zero start at least as many as the
+#   3D model: see doc/initial.md); 1d+stokes (the mapped velocity made
+#   divergence free) and 1d+calibrated (capacitors charged for the 3D
+#   steady flow split) in no more cycles than 1d; the zero start at least
+#   as many as the
 #   steady one, and within 40 % of -(tau/T) ln 0.01 = 9.2 cycles;
 # - with the surrogate-Newton outlet step, zero+newton and 1d+newton
 #   within 1 % in at most 2 cycles and steady+newton in at most 3 (its
@@ -40,6 +43,8 @@ for f in cycles.csv stages.csv summary.md; do test -s "$report/$f"; done
 awk -F, 'NR > 1 { n[$1] = $2 }
   END {
     if (n["1d"] < 1 || n["1d"] > 2) { print "1d: " n["1d"] " cycles"; exit 1 }
+    for (c in n) if (c ~ /^1d\+(stokes|calibrated)$/ && (n[c] < 1 || n[c] > n["1d"])) {
+      print c ": " n[c] " cycles, 1d " n["1d"]; exit 1 }
     if (n["steady"] <= n["1d"]) { print "steady not slower than 1d"; exit 1 }
     if (n["zero"] < n["steady"]) { print "zero faster than steady"; exit 1 }
     bound = 2.0 * log(100.)
@@ -50,11 +55,15 @@ awk -F, 'NR > 1 { n[$1] = $2 }
     if (2 * n["zero+newton"] > n["zero"]) {
       print "zero+newton " n["zero+newton"] " vs zero " n["zero"]; exit 1 }
     print "ordering and bounds hold: zero " n["zero"] ", steady " n["steady"] \
-          ", 1d " n["1d"] ", zero+newton " n["zero+newton"] \
+          ", 1d " n["1d"] ", 1d+stokes " n["1d+stokes"] \
+          ", 1d+calibrated " n["1d+calibrated"] \
+          ", zero+newton " n["zero+newton"] \
           ", steady+newton " n["steady+newton"] ", 1d+newton " n["1d+newton"] \
           " cycles (-(tau/T) ln 0.01 = " bound ")" }' \
   "$report/convergence.csv"
-for c in zero steady 1d zero+newton steady+newton 1d+newton; do
+test "$(awk -F, 'NR > 1' "$report/convergence.csv" | wc -l)" -eq 8 ||
+  { echo "compare ran $(awk -F, 'NR > 1' "$report/convergence.csv" | wc -l) starts, not 8"; exit 1; }
+for c in $(awk -F, 'NR > 1 { print $1 }' "$report/convergence.csv"); do
   "$kessel" periodicity "$results/$c/outlets.csv" \
     "$results/$c/outlet_bcs.json" --output "$work/check-$c" > /dev/null
   # First cycle with every outlet's asymptotic error <= 1 %, from the

@@ -13,7 +13,12 @@
 // - the flux of the interpolated 3D velocity through discs normal to the
 //   centreline at several stations (polar quadrature of the distributed
 //   finite-element field) against the 1D flow there: within 2 %;
-// - the capacitor pressures handed to the 3D outlets equal the 1D ones.
+// - the capacitor pressures handed to the 3D outlets equal the 1D ones;
+// - the Stokes projection of the mapped field (Projection = stokes,
+//   NavierStokes::project_velocity): ||div u|| and its weak form (what the
+//   discrete continuity equation tests) smaller, the caps' flows balance (sum
+//   within 1e-6 of the inflow), the station fluxes still within 2 % of the 1D
+//   flows, the outlet states, clock and pressure kept.
 // The same output with 1 and 2 MPI ranks.
 #ifndef KESSEL_TESTS_MAP_TEST_H
 #define KESSEL_TESTS_MAP_TEST_H
@@ -67,6 +72,7 @@ subsection Navier-Stokes
   subsection Initial condition
     set Type = 1d
     set 1D periodicity tolerance = 1e-4
+    set Projection = none
   end
 end
 )";
@@ -199,6 +205,71 @@ end
   out << "capacitor pressures: " << pc.size() << " RCR outlets, largest "
       << "difference from the 1D outlets " << std::scientific
       << std::setprecision(1) << (pc_difference < 1e-12 ? 0. : pc_difference)
+      << '\n';
+
+  // The Stokes projection of the mapped field.
+  auto      &solver = *simulation->solver;
+  const auto states = [&]() {
+    std::vector<double> x;
+    for (const auto &[id, model] : simulation->outlets)
+      for (const auto &[name, value] : model->states())
+        x.push_back(value);
+    return x;
+  };
+  const auto states_before = states();
+  const auto r             = solver.project_velocity();
+  out << "Stokes projection: converged " << (r.converged ? "yes" : "NO") << ", "
+      << r.newton_iterations << " Newton iterations\n";
+  double inflow = 0., sum_before = 0., sum_after = 0.;
+  for (std::size_t k = 0; k < r.flows_after.size(); ++k)
+    {
+      inflow = std::max(inflow, std::abs(r.flows_before[k]));
+      sum_before += r.flows_before[k];
+      sum_after += r.flows_after[k];
+    }
+  out << std::fixed << std::setprecision(2)
+      << "sum of the cap flows over the inflow: mapped "
+      << 100. * sum_before / inflow << " %, projected within 1e-6: "
+      << (std::abs(sum_after) <= 1e-6 * inflow ? "yes" : "NO") << '\n';
+  for (std::size_t k = 0; k < r.flows_after.size(); ++k)
+    out << "cap " << solver.cap_names()[k] << ": mapped flow "
+        << r.flows_before[k] << " cm^3/s, projected " << r.flows_after[k]
+        << '\n';
+  const auto projected = kessel::threed::section_fluxes(solver, discs);
+  largest              = 0.;
+  for (unsigned int k = 0; k < stations.size(); ++k)
+    {
+      const double q_1d = start.state.flow[at[k]];
+      largest = std::max(largest, std::abs(projected[k] - q_1d) / q_1d);
+    }
+  out << "projected: every station within 2 % of the 1D flow: "
+      << (largest <= 0.02 ? "yes" : "NO") << ", largest " << 100. * largest
+      << " %\n";
+  const auto after = solver.evaluate(sample);
+  double     kept  = 0.;
+  for (std::size_t k = 0; k < sampled.size(); ++k)
+    kept = std::max(kept, std::abs(after[k][3] - values[k][3]));
+  out << "projected: pressure, outlet states and clock kept: "
+      << (kept == 0. && states() == states_before && solver.time() == 0. &&
+              solver.step() == 0 ?
+            "yes" :
+            "NO")
+      << '\n';
+
+  const auto ratio = [](const kessel::threed::VelocityNorms &n) {
+    return n.divergence / n.gradient;
+  };
+  const auto weak = [](const kessel::threed::VelocityNorms &n) {
+    return n.weak_divergence / n.gradient;
+  };
+  out << std::scientific << std::setprecision(1)
+      << "||div u|| / ||grad u||: mapped " << ratio(r.before) << ", projected "
+      << ratio(r.after) << "; weak (continuity's view): " << weak(r.before)
+      << ", " << weak(r.after) << '\n'
+      << "both smaller after: "
+      << (ratio(r.after) < ratio(r.before) && weak(r.after) < weak(r.before) ?
+            "yes" :
+            "NO")
       << '\n';
 }
 

@@ -6,6 +6,7 @@
 #include <kessel/apps/threed_checkpoint.h>
 #include <kessel/coupling/outlet_model.h>
 #include <kessel/initial/oned_start.h>
+#include <kessel/initial/steady_start.h>
 #include <kessel/network/vessel_network.h>
 #include <kessel/threed/flow_mesh.h>
 #include <kessel/threed/navier_stokes.h>
@@ -81,6 +82,13 @@ namespace kessel::apps
      */
     std::map<std::string, double>
     apply_initial_condition(Simulation &simulation, std::ostream &log) const;
+
+    /// The steady solve of the steady start (and of the 1d start's
+    /// calibration): the mean inflow, each RCR as Rp + Rd and each linear
+    /// outlet network as its DC resistance, the pulsatile conditions put
+    /// back after. Leaves the steady fields in the solver. Collective.
+    initial::SteadyStart
+    steady_solve(Simulation &simulation, std::ostream &log) const;
 
     /// Restores the solver and outlet states of the newest readable
     /// checkpoint in the output directory (read on rank 0, broadcast) and
@@ -176,6 +184,10 @@ namespace kessel::apps
     std::string  centerline_file;
     double       oned_tolerance      = 1e-3;
     unsigned int oned_maximum_cycles = 60;
+    /// Projection of the mapped 1D velocity: none or stokes.
+    std::string projection = "stokes";
+    /// Calibration of the 1D start's capacitor charges: none or steady.
+    std::string calibration = "none";
     /// Factor on the 1D model's wall stiffness (the 3D walls are rigid).
     double       oned_stiffness       = 10.;
     double       steady_time_step     = 0.;

@@ -46,9 +46,12 @@ namespace kessel::initial
     /// The states of the other outlet networks (a coronary's P_Ca and
     /// dP_Cc, dyn/cm^2) by cap name.
     std::map<std::string, std::vector<double>> outlet_states;
-    unsigned int                               oned_cycles   = 0;
-    bool                                       oned_periodic = false;
-    double oned_seconds = 0., map_seconds = 0.;
+    /// Each watched outlet's mean flow (cm^3/s, out of the model) over the
+    /// last, periodic 1D cycle, by cap name.
+    std::map<std::string, double> mean_outlet_flows;
+    unsigned int                  oned_cycles   = 0;
+    bool                          oned_periodic = false;
+    double                        oned_seconds = 0., map_seconds = 0.;
   };
 
   /**

@@ -19,6 +19,9 @@ namespace kessel::threed
     double rho = 1.06, mu = 0.04, dt = 1e-3, cm = 0., cf = 0.;
     double c_inverse = 36., c_time = 4.;
     bool   symmetric_viscous = true, simplex = true;
+    /// false: the Stokes equations (no u.grad u, no SUPG), for the
+    /// projection of an initial velocity (NavierStokes::project_velocity).
+    bool convection = true;
   };
 
   /// dof[a][c]: the cell dof of component c (velocity 0-2, pressure 3) at

@@ -82,6 +82,32 @@ namespace kessel::threed
     std::vector<std::string> retries;
   };
 
+  /// Norms of a velocity field over the mesh (cm^{3/2}/s).
+  struct VelocityNorms
+  {
+    /// L2 norms of div u and of grad u.
+    double divergence = 0., gradient = 0.;
+    /// The divergence that the discrete continuity equation sees: the L2
+    /// norm of div u's lumped projection onto the pressure space,
+    /// sqrt(sum_i b_i^2 / m_i), b_i = (phi_i, div u), m_i = (phi_i, 1) (a
+    /// P1 interpolant of a divergence-free field is not pointwise
+    /// divergence free).
+    double weak_divergence = 0.;
+  };
+
+  /// What NavierStokes::project_velocity() did (CGS).
+  struct ProjectionReport
+  {
+    VelocityNorms before, after;
+    /// Cap flows (cm^3/s, outward, in cap order) before and after.
+    std::vector<double> flows_before, flows_after;
+    unsigned int        newton_iterations = 0, linear_iterations = 0;
+    double              wall_time = 0.;
+    bool                converged = false;
+    /// Why the projection failed (the field is then left as it was).
+    std::string failure;
+  };
+
   /**
    * Incompressible Navier–Stokes on a rigid vessel: P1-P1 (tetrahedra) or
    * Q1-Q1 (hexahedra) with SUPG/PSPG/LSIC stabilisation, the residual-based
@@ -144,6 +170,26 @@ namespace kessel::threed
      */
     void
     set_initial_condition(const dealii::Function<3> &initial);
+
+    /**
+     * Makes the current velocity (a mapped initial condition) divergence
+     * free: one implicit step of the stabilised Stokes equations, of the
+     * run's time step, ending at the current time, from the current
+     * velocity, with the walls, the inflow and the outlet couplings of the
+     * run. Over a step this short the inertia term rho (u - u_0)/dt
+     * dominates the viscous one, so the result is close to the L2-nearest
+     * field that satisfies continuity and the boundary conditions (a
+     * discrete Leray projection that keeps no-slip). The outlet states,
+     * the clock and the pressure are kept (the pressure of the step is the
+     * projection's multiplier; the run's pressure is algebraic and its
+     * first step does not read the initial one); u_t = 0. Collective.
+     */
+    ProjectionReport
+    project_velocity();
+
+    /// Norms of the current velocity. Collective.
+    VelocityNorms
+    velocity_norms() const;
 
     /// Restarts the clock at @p time with step count 0 and u_t = 0, keeping
     /// the solution (after a steady start).
