@@ -20,6 +20,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <limits>
 
 namespace kessel::apps
 {
@@ -446,8 +447,12 @@ namespace kessel::apps
                       dealii::ExcMessage("Initial condition: the 1D model "
                                          "has no RCR outlet '" +
                                          name + "'."));
+          // NaN if the 1D run has no cycle mean for it (the calibration
+          // then refuses to run).
           const auto q    = start.mean_outlet_flows.find(name);
-          mean_flows[k]   = q != start.mean_outlet_flows.end() ? q->second : 0.;
+          mean_flows[k]   = q != start.mean_outlet_flows.end() ?
+                              q->second :
+                              std::numeric_limits<double>::quiet_NaN();
           capacitors[k++] = p->second;
         }
       // Every state of a coronary (or other linear network) outlet from
@@ -495,6 +500,11 @@ namespace kessel::apps
         unsigned int k = 0;
         for (const auto &[name, rcr] : rcrs)
           {
+            AssertThrow(std::isfinite(mean_flows[k]),
+                        dealii::ExcMessage(
+                          "Initial condition: Pressure calibration needs the "
+                          "1D model's mean flow at the outlet '" +
+                          name + "', which its periodic run did not watch."));
             const auto &names = solver.cap_names();
             const auto  c =
               std::find(names.begin(), names.end(), name) - names.begin();
