@@ -2,7 +2,7 @@
 # kessel centerline (issue 19): its cost on the built-in aorta meshed at
 # 0.1 cm (127,304 nodes), its branches on a tree of 8 outlets with acute
 # side branches, and kessel pipeline on the SimVascular demo aorta
-# (parameters/pipeline-demo-aorta.prm, 1d+newton) with VMTK's centreline
+# (parameters/pipeline-demo-aorta.prm, its default start) with VMTK's centreline
 # and with none (Kessel's own, computed by the run): the cycle counts and
 # the 1D outlet mean pressures of the two. The two pipelines run at once,
 # one per core (about 8 minutes).

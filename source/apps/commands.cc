@@ -173,8 +173,10 @@ namespace kessel::apps
         "steady+newton|compare] [--resume]"},
        "Meshes the geometry, builds the centreline's 1D model and runs it "
        "to its periodic state, maps it onto the mesh (+stokes: and makes "
-       "the mapped velocity divergence free; +calibrated: with capacitors "
-       "charged for the 3D model's steady flow split) and runs 3D until "
+       "the mapped velocity divergence free; +calibrated, the default: "
+       "with the outlets started on the periodic state of the 3D model's "
+       "expected flow, its steady split and the rigid network's waveform) "
+       "and runs 3D until "
        "periodic, for one start or eight (compare); report/ with "
        "convergence.csv, cycles.csv, stages.csv, summary.md and plots. "
        "Each start's <start>/stage.json records its state for --resume.",

@@ -26,23 +26,26 @@ namespace kessel::apps
   declare_pipeline_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Pipeline");
-    prm.declare_entry("Initial condition",
-                      "1d",
-                      dealii::Patterns::Selection(
-                        "zero|steady|1d|1d+stokes|1d+calibrated|"
-                        "1d+stokes+calibrated|zero+newton|steady+newton|"
-                        "1d+newton|1d+stokes+newton|1d+calibrated+newton|"
-                        "1d+stokes+calibrated+newton|compare"),
-                      "The 3D run's start (see Navier-Stokes / Initial "
-                      "condition; 1d: the mapped 1D velocity as it is, "
-                      "+stokes: made divergence free by the Stokes "
-                      "projection; +calibrated: capacitors charged for the "
-                      "3D model's flow split from a steady 3D solve (Pressure "
-                      "calibration = steady); +newton: with the "
-                      "surrogate-Newton outlet state acceleration), or "
-                      "compare: zero, steady, 1d, 1d+stokes, 1d+calibrated "
-                      "and zero, steady and 1d +newton in turn on the same "
-                      "mesh, with report/convergence.csv.");
+    prm.declare_entry(
+      "Initial condition",
+      "1d+calibrated",
+      dealii::Patterns::Selection(
+        "zero|steady|1d|1d+stokes|1d+calibrated|"
+        "1d+stokes+calibrated|zero+newton|steady+newton|"
+        "1d+newton|1d+stokes+newton|1d+calibrated+newton|"
+        "1d+stokes+calibrated+newton|compare"),
+      "The 3D run's start (see Navier-Stokes / Initial "
+      "condition; 1d: the mapped 1D velocity as it is, "
+      "+stokes: made divergence free by the Stokes "
+      "projection; +calibrated: capacitors charged for the "
+      "3D model's flow from a steady 3D solve and the rigid "
+      "vessel network (Pressure calibration = steady; the "
+      "default: periodic by pressure after two cycles on the "
+      "SimVascular demo aorta, where 1d needs three); +newton: "
+      "with the surrogate-Newton outlet state acceleration), or "
+      "compare: zero, steady, 1d, 1d+stokes, 1d+calibrated "
+      "and zero, steady and 1d +newton in turn on the same "
+      "mesh, with report/convergence.csv.");
     prm.declare_entry("Plots",
                       "true",
                       dealii::Patterns::Bool(),
@@ -282,11 +285,10 @@ namespace kessel::apps
                 << " initial condition (" << base_directory << "/" << condition
                 << "); stages: mesh, "
                 << (this_run.initial_condition == "1d" ?
-                      std::string("centreline, 1D model, periodic 1D, ") +
-                        (this_run.calibration == "steady" ?
-                           "steady solve for the calibration, " :
-                           "") +
-                        "map, " +
+                      std::string(this_run.calibration == "steady" ?
+                                    "steady solve for the calibration, " :
+                                    "") +
+                        "centreline, 1D model, periodic 1D, map, " +
                         (this_run.projection == "stokes" ?
                            "Stokes projection, " :
                            "") :

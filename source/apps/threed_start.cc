@@ -8,10 +8,12 @@
 #include <kessel/coupling/linear_outlet.h>
 #include <kessel/coupling/lumped_outlet.h>
 #include <kessel/initial/oned_start.h>
+#include <kessel/initial/rigid_split.h>
 #include <kessel/initial/steady_start.h>
 #include <kessel/network/builtin_models.h>
 #include <kessel/network/centerline_extraction.h>
 #include <kessel/network/length_unit.h>
+#include <kessel/periodicity/outlet_model.h>
 
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
@@ -39,12 +41,17 @@ namespace kessel::apps
       /// The 1D outlets' mean flows over the periodic cycle (cm^3/s), in
       /// the order of the capacitors.
       std::vector<double> mean_flows;
+      /// The rigid vessel network's outlet flow oscillations (cm^3/s, for
+      /// Pressure calibration): n + 1 samples at rigid_times (s) for each
+      /// RCR, then each other network, in the order of their cap names.
+      std::vector<double> rigid_times, rigid_flows;
 
       template <class Archive>
       void
       serialize(Archive &archive, const unsigned int)
       {
-        archive &parameters &values &capacitors &network_states &mean_flows;
+        archive &parameters &values &capacitors &network_states &mean_flows
+          &rigid_times &rigid_flows;
       }
     };
 
@@ -63,21 +70,6 @@ namespace kessel::apps
         {
           return false;
         }
-    }
-
-    /// Mean of a periodic table over its period (trapezoidal rule, the
-    /// table's own linear interpolation); the value of a constant one.
-    double
-    mean_flow(const base::TimeSeries &table)
-    {
-      if (table.is_constant())
-        return table.value(0.);
-      const auto &t   = table.times();
-      const auto &q   = table.values();
-      double      sum = 0.;
-      for (std::size_t i = 0; i + 1 < t.size(); ++i)
-        sum += 0.5 * (q[i] + q[i + 1]) * (t[i + 1] - t[i]);
-      return sum / (t.back() - t.front());
     }
   } // namespace
 
@@ -182,13 +174,17 @@ namespace kessel::apps
       "Pressure calibration",
       "none",
       dealii::Patterns::Selection("none|steady"),
-      "For Type = 1d: steady runs one steady 3D solve at the mean inflow "
-      "(as Type = steady) and moves each RCR capacitor's charge by "
-      "Rd (Q_3D - Q_1D), the difference between the 3D model's steady "
-      "outlet flow and the 1D model's mean outlet flow over its periodic "
-      "cycle (cm^3/s): the mean capacitor pressure of a periodic RCR is "
-      "Pd + Rd mean(Q), and the 1D model lacks the 3D model's junction and "
-      "curvature losses, which set its flow split. Costs the steady solve.");
+      "For Type = 1d: steady starts every outlet (RCR capacitors, the "
+      "states of linear networks such as coronaries) on the periodic state "
+      "of the flow the 3D model is expected to carry, instead of the 1D "
+      "model's: its mean from one steady 3D solve at the mean inflow (as "
+      "Type = steady; the 3D junction and curvature losses, which the 1D "
+      "model lacks, set the split), its oscillation from the vessel network "
+      "as rigid tubes of inertance rho int dx/A ending in the outlets' "
+      "impedances (a rigid 3D model follows the inflow at once; the "
+      "compliant 1D model delays it). Costs the steady solve. With an "
+      "outlet that is not a linear network only the mean is corrected: "
+      "Pc + Rd (Q_3D - Q_1D) (cm^3/s, dyn/cm^2).");
     prm.declare_entry("1D periodicity tolerance",
                       "0.001",
                       dealii::Patterns::Double(0., 1.),
@@ -277,71 +273,6 @@ namespace kessel::apps
 
 
 
-  initial::SteadyStart
-  ThreeDRun::steady_solve(Simulation &simulation, std::ostream &log) const
-  {
-    auto                   &solver = *simulation.solver;
-    const auto             &faces  = simulation.mesh.serial.faces;
-    const base::TimeSeries &table  = inflow_table;
-    const double            mean   = mean_flow(table);
-    // The solver's outward-normal convention: inflow is negative.
-    const threed::FlowWaveform waveform(
-      base::TimeSeries(inflow_positive_into_model ? -mean : mean), false, 0);
-    auto steady_inflow_profile =
-      std::make_shared<threed::InflowProfile>(simulation.mesh.serial,
-                                              simulation.inlet_id,
-                                              profile == "plug" ?
-                                                threed::ProfileType::plug :
-                                                threed::ProfileType::parabolic,
-                                              waveform,
-                                              flow.density,
-                                              flow.viscosity);
-    std::map<unsigned int, std::shared_ptr<coupling::OutletModel>> steady;
-    for (const auto &[id, model] : simulation.outlets)
-      if (auto *rcr = dynamic_cast<coupling::RCROutlet *>(model.get()))
-        steady[id] = std::make_shared<coupling::ResistanceOutlet>(
-          base::TimeSeries(rcr->parameters.proximal_resistance +
-                           rcr->parameters.distal_resistance),
-          base::TimeSeries(rcr->parameters.mean_distal_pressure()));
-      else if (auto *network =
-                 dynamic_cast<coupling::LinearNetworkOutlet *>(model.get()))
-        {
-          // A network at constant flow: its DC resistance and pressure.
-          const auto  &l  = network->system;
-          const auto   s  = l.sources_at(0.);
-          const double P0 = l.output(l.steady_state(0., s), 0., s);
-          const double P1 = l.output(l.steady_state(1., s), 1., s);
-          steady[id]      = std::make_shared<coupling::ResistanceOutlet>(
-            base::TimeSeries(P1 - P0), base::TimeSeries(P0));
-        }
-      else
-        AssertThrow(
-          dynamic_cast<coupling::LumpedOutlet *>(model.get()) == nullptr,
-          dealii::ExcMessage(
-            "Initial condition steady: the outlet '" + faces.at(id).name +
-            "' is a nonlinear LPN network (valves, stenosis terms), "
-            "which has no steady resistance; start from zero, or from 1d "
-            "without Pressure calibration."));
-    initial::SteadyStartOptions options;
-    options.time_step = steady_time_step > 0. ? steady_time_step :
-                        table.is_constant()   ? 1. :
-                                                table.period();
-    options.max_steps = steady_maximum_steps;
-    options.tolerance = steady_tolerance;
-    log << "Initial condition: steady flow " << std::abs(mean) << " cm^3/s\n";
-    return initial::steady_start(solver,
-                                 steady_inflow_profile,
-                                 steady,
-                                 simulation.inflow,
-                                 simulation.outlets,
-                                 simulation.inlet_id,
-                                 flow.time_step,
-                                 options,
-                                 log);
-  }
-
-
-
   std::map<std::string, double>
   ThreeDRun::apply_initial_condition(Simulation   &simulation,
                                      std::ostream &log) const
@@ -406,8 +337,56 @@ namespace kessel::apps
     std::vector<double> values(4 * serial.points.size());
     std::vector<double> capacitors(rcrs.size()), mean_flows(rcrs.size());
     std::vector<double> network_states(n_network_states);
+    // Every outlet's linear system by cap name (the rigid split's ends).
+    std::map<std::string, lumped::LinearOutlet> linear_outlets;
+    for (const auto &[name, rcr] : rcrs)
+      linear_outlets[name] =
+        periodicity::OutletModel(rcr->parameters).linear_system();
+    for (const auto &[name, network] : networks)
+      linear_outlets[name] = network->system;
+    std::vector<double> rigid_times, rigid_flows;
+    // The calibration's steady 3D solve first (all ranks): its split is the
+    // mean of the flows mapped and of the outlets' periodic states.
+    std::map<std::string, double> steady_flows;
+    if (calibration == "steady")
+      {
+        const auto steady = steady_solve(simulation, log);
+        AssertThrow(steady.converged,
+                    dealii::ExcMessage(
+                      "Initial condition: the steady solve of the Pressure "
+                      "calibration did not converge in its Steady maximum "
+                      "steps (" +
+                      std::to_string(steady.steps) +
+                      "); raise them, or set Pressure calibration = none."));
+        for (unsigned int c = 0; c < solver.cap_names().size(); ++c)
+          steady_flows[solver.cap_names()[c]] = steady.flows[c];
+      }
+    // The rigid network's waveform, when every outlet is linear (the
+    // steady solve refuses the others).
+    const bool rigid = calibration == "steady" &&
+                       linear_outlets.size() == simulation.outlets.size();
+    // The inflow into the model from the table's own samples (value() at
+    // its last time would wrap to the first sample).
+    const double        sign = inflow_positive_into_model ? 1. : -1.;
+    std::vector<double> inflow_values;
+    for (const double f : inflow_table.values())
+      inflow_values.push_back(sign * f);
+    const base::TimeSeries inflow =
+      inflow_table.is_constant() ?
+        base::TimeSeries(sign * inflow_table.value(0.)) :
+        base::TimeSeries(inflow_table.times(), inflow_values, "inflow");
     base::on_root(comm, [&]() {
-      const auto options = oned_start_options();
+      auto options = oned_start_options();
+      // The 3D model's expected flows at t = 0 mapped: the steady split
+      // plus the rigid network's oscillation (a rigid 3D model forces
+      // the inflow's split at once; the compliant 1D model's outlet flows
+      // at t = 0 do not even sum to the inflow).
+      if (rigid)
+        options.segment_flows = [&](const network::VesselNetwork &network) {
+          return initial::rigid_outlet_oscillations(
+                   network, inflow, linear_outlets, 512, &steady_flows)
+            .start_flows;
+        };
       // The finished 1D stage of an interrupted pipeline: its record, if it
       // is complete and of these parameters and this mesh.
       const std::string record_file = options.output_directory + "/start.bin";
@@ -426,6 +405,8 @@ namespace kessel::apps
           capacitors     = record.capacitors;
           mean_flows     = record.mean_flows;
           network_states = record.network_states;
+          rigid_times    = record.rigid_times;
+          rigid_flows    = record.rigid_flows;
           return;
         }
       const auto start = initial::compute_oned_start(
@@ -469,11 +450,26 @@ namespace kessel::apps
           for (const double v : x->second)
             network_states[k++] = v;
         }
+      if (rigid)
+        {
+          const auto split = initial::rigid_outlet_oscillations(start.network,
+                                                                inflow,
+                                                                linear_outlets);
+          rigid_times      = split.times;
+          for (const auto &[name, rcr] : rcrs)
+            for (const double f : split.oscillations.at(name))
+              rigid_flows.push_back(f);
+          for (const auto &[name, network] : networks)
+            for (const double f : split.oscillations.at(name))
+              rigid_flows.push_back(f);
+        }
       record.parameters     = base::fingerprint(used_parameters);
       record.values         = values;
       record.capacitors     = capacitors;
       record.mean_flows     = mean_flows;
       record.network_states = network_states;
+      record.rigid_times    = rigid_times;
+      record.rigid_flows    = rigid_flows;
       base::write_record_file(record_file, base::serialise(record));
       // The record replaces the 1D run's checkpoints.
       base::remove_checkpoint_files(options.output_directory);
@@ -481,22 +477,35 @@ namespace kessel::apps
     MPI_Bcast(values.data(), values.size(), MPI_DOUBLE, 0, comm);
     MPI_Bcast(capacitors.data(), capacitors.size(), MPI_DOUBLE, 0, comm);
     MPI_Bcast(mean_flows.data(), mean_flows.size(), MPI_DOUBLE, 0, comm);
-    // The calibration: the 3D model's own mean flow split, from a steady
-    // solve at the mean inflow, corrects each capacitor's charge by
-    // Rd (Q_3D - Q_1D). On a periodic RCR cycle the mean capacitor pressure
-    // is Pd + Rd mean(Q), so a 1D model whose junction and curvature losses
-    // differ from the 3D model's charges the capacitors for its own split.
-    std::map<std::string, double> calibration_shift;
+    rigid_times = dealii::Utilities::MPI::broadcast(comm, rigid_times, 0);
+    rigid_flows = dealii::Utilities::MPI::broadcast(comm, rigid_flows, 0);
+    // The calibration: each outlet starts on the periodic state of the
+    // flow the 3D model is expected to carry: its mean from a steady 3D
+    // solve at the mean inflow (on a periodic RCR cycle the mean capacitor
+    // pressure is Pd + Rd mean(Q), and a 1D model whose junction and
+    // curvature losses differ from the 3D model's charges the capacitors
+    // for its own split), its oscillation from the rigid vessel network
+    // (initial::rigid_outlet_oscillations). Without that waveform (an
+    // outlet that is not a linear network) only the mean is corrected:
+    // Pc + Rd (Q_3D - Q_1D).
+    std::map<std::string, double>                 calibrated_pc;
+    std::map<std::string, dealii::Vector<double>> calibrated_states;
     if (calibration == "steady")
       {
-        const auto steady = steady_solve(simulation, log);
-        AssertThrow(steady.converged,
-                    dealii::ExcMessage(
-                      "Initial condition: the steady solve of the Pressure "
-                      "calibration did not converge in its Steady maximum "
-                      "steps (" +
-                      std::to_string(steady.steps) +
-                      "); raise them, or set Pressure calibration = none."));
+        const auto steady_flow = [&](const std::string &name) {
+          return steady_flows.at(name);
+        };
+        const std::size_t n = rigid_times.size();
+        unsigned int      r = 0; // the outlet's place in rigid_flows
+        // The expected flow of an outlet: the steady mean plus the rigid
+        // network's oscillation.
+        const auto expected_flow = [&](const std::string &name) {
+          std::vector<double> q(n, steady_flow(name));
+          for (std::size_t j = 0; j < n; ++j)
+            q[j] += rigid_flows[r * n + j];
+          ++r;
+          return q;
+        };
         unsigned int k = 0;
         for (const auto &[name, rcr] : rcrs)
           {
@@ -505,12 +514,33 @@ namespace kessel::apps
                           "Initial condition: Pressure calibration needs the "
                           "1D model's mean flow at the outlet '" +
                           name + "', which its periodic run did not watch."));
-            const auto &names = solver.cap_names();
-            const auto  c =
-              std::find(names.begin(), names.end(), name) - names.begin();
-            calibration_shift[name] = rcr->parameters.distal_resistance *
-                                      (steady.flows[c] - mean_flows[k++]);
+            const double shift = steady_flow(name) - mean_flows[k];
+            const double mean_only =
+              capacitors[k++] + rcr->parameters.distal_resistance * shift;
+            calibrated_pc[name] =
+              n == 0 ?
+                mean_only :
+                linear_outlets.at(name).periodic_state(rigid_times,
+                                                       expected_flow(name))[0];
+            log << "Initial condition: calibration of " << name
+                << ": 3D steady flow minus the 1D mean flow " << std::fixed
+                << std::setprecision(4) << shift << " cm^3/s, capacitor "
+                << std::setprecision(1) << capacitors[k - 1] << " (1D) -> "
+                << mean_only << " (3D mean)";
+            if (n > 0)
+              log << " -> " << calibrated_pc[name]
+                  << " (and the rigid network's waveform)";
+            log << " dyn/cm^2\n" << std::defaultfloat;
           }
+        if (n > 0)
+          for (const auto &[name, network] : networks)
+            calibrated_states[name] =
+              linear_outlets.at(name).periodic_state(rigid_times,
+                                                     expected_flow(name));
+        else if (!rcrs.empty())
+          log << "Initial condition: not every outlet is a linear network, "
+                 "so the calibration corrects the capacitors' mean charge "
+                 "only\n";
       }
     MPI_Bcast(
       network_states.data(), network_states.size(), MPI_DOUBLE, 0, comm);
@@ -522,18 +552,9 @@ namespace kessel::apps
     unsigned int k = 0;
     for (const auto &[name, rcr] : rcrs)
       {
-        pc[name] = capacitors[k++];
-        if (calibration_shift.count(name))
-          {
-            log << "Initial condition: calibration of " << name
-                << ": 3D steady flow minus the 1D mean flow " << std::fixed
-                << std::setprecision(4)
-                << calibration_shift[name] / rcr->parameters.distal_resistance
-                << " cm^3/s, capacitor " << std::setprecision(1) << pc[name]
-                << " -> " << pc[name] + calibration_shift[name] << " dyn/cm^2\n"
-                << std::defaultfloat;
-            pc[name] += calibration_shift[name];
-          }
+        pc[name] =
+          calibrated_pc.count(name) ? calibrated_pc[name] : capacitors[k];
+        ++k;
         rcr->set_capacitor_pressure(pc[name]);
       }
     k = 0;
@@ -542,7 +563,8 @@ namespace kessel::apps
         dealii::Vector<double> x(network->state().size());
         for (auto &v : x)
           v = network_states[k++];
-        network->set_state(x);
+        network->set_state(
+          calibrated_states.count(name) ? calibrated_states[name] : x);
       }
     log << "Initial condition: the periodic 1D solution mapped onto the "
            "mesh; capacitor pressures"

@@ -112,6 +112,35 @@ namespace kessel::initial
 
 
 
+  void
+  replace_segment_flows(const network::VesselNetwork &network,
+                        const CenterlineMap          &map,
+                        const std::vector<double>    &flows,
+                        CenterlineState              &state)
+  {
+    AssertThrow(flows.size() == network.segments.size(),
+                dealii::ExcMessage(
+                  "Segment flows: " + std::to_string(flows.size()) +
+                  " values for " + std::to_string(network.segments.size()) +
+                  " segments."));
+    std::vector<bool> done(map.n_points(), false);
+    for (unsigned int s = 0; s < network.segments.size(); ++s)
+      {
+        const auto        &v = network.segments[s];
+        const unsigned int o = map.point_offset[v.branch];
+        for (std::size_t i = v.first_point; i <= v.last_point; ++i)
+          {
+            // A shared end sample belongs to the segment it starts.
+            if (done[o + i] && i == v.last_point)
+              continue;
+            state.flow[o + i] = flows[s];
+            done[o + i]       = true;
+          }
+      }
+  }
+
+
+
   std::vector<dealii::Tensor<1, 4>>
   mapped_fields(const network::VolumeMesh &mesh,
                 const network::Centerline &centerline,

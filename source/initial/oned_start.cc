@@ -58,11 +58,16 @@ namespace kessel::initial
           start.mean_outlet_flows[o.name] = o.cycles.back().mean_flow;
 
     timer.restart();
-    start.map         = map_centerline(mesh, centerline);
-    start.state       = sample_oned_solution(centerline,
+    start.map   = map_centerline(mesh, centerline);
+    start.state = sample_oned_solution(centerline,
                                        start.network,
                                        summary.final_solution,
                                        start.map);
+    if (options.segment_flows)
+      replace_segment_flows(start.network,
+                            start.map,
+                            options.segment_flows(start.network),
+                            start.state);
     start.fields      = mapped_fields(mesh, centerline, start.map, start.state);
     start.map_seconds = timer.wall_time();
     write_map(options.output_directory + "/map.vtu",

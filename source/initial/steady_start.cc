@@ -35,6 +35,12 @@ namespace kessel::initial
     double dt      = std::min(time_step, largest);
     log << "Steady start: pseudo time steps from " << dt << " to " << largest
         << " s, RCR outlets as Rp + Rd\n";
+    // rho_infinity = 0: at a large step generalised-alpha damps the error
+    // by rho_infinity per step (the run's 0.5 halved it: 22 steps to 1e-6
+    // on tests/initial/calibration); a pseudo step needs no accuracy in
+    // time.
+    const double rho_infinity = solver.rho_infinity();
+    solver.set_rho_infinity(0.);
     for (unsigned int n = 0; n < options.max_steps; ++n)
       {
         solver.set_time_step(dt);
@@ -87,6 +93,7 @@ namespace kessel::initial
     for (const auto &[id, model] : outlets)
       solver.set_outlet(id, model);
     solver.set_time_step(time_step);
+    solver.set_rho_infinity(rho_infinity);
     solver.reset_time(0.);
     return result;
   }

@@ -234,9 +234,9 @@ namespace kessel::lumped
 
 
 
-  std::vector<double>
-  LinearOutlet::periodic_pressure(const std::vector<double> &times,
-                                  const std::vector<double> &flow) const
+  LinearOutlet::PeriodicCycle
+  LinearOutlet::periodic_cycle(const std::vector<double> &times,
+                               const std::vector<double> &flow) const
   {
     AssertThrow(times.size() == flow.size() && times.size() >= 2,
                 dealii::ExcMessage("The periodic outlet state needs at least "
@@ -246,10 +246,14 @@ namespace kessel::lumped
     for (unsigned int k = 0; k < N; ++k)
       s[k] = sources_at(times[k]);
     // The steps x_{k+1} = E_k x_k + f_k, and the cycle map x_N = Phi x_0 + g.
-    std::vector<dealii::FullMatrix<double>> E(N - 1);
-    std::vector<dealii::Vector<double>>     f(N - 1, dealii::Vector<double>(n));
-    dealii::FullMatrix<double>              Phi(n), next(n);
-    dealii::Vector<double>                  g(n), tmp(n);
+    PeriodicCycle cycle;
+    auto         &E = cycle.E;
+    auto         &f = cycle.f;
+    E.resize(N - 1);
+    f.assign(N - 1, dealii::Vector<double>(n));
+    cycle.sources = s;
+    dealii::FullMatrix<double> Phi(n), next(n);
+    dealii::Vector<double>     g(n), tmp(n);
     for (unsigned int i = 0; i < n; ++i)
       Phi(i, i) = 1.;
     for (unsigned int k = 0; k + 1 < N; ++k)
@@ -278,7 +282,7 @@ namespace kessel::lumped
         g = tmp;
       }
     // The periodic state at phase 0: (I - Phi) x_0 = g.
-    dealii::Vector<double> x(n);
+    cycle.start.reinit(n);
     if (n > 0)
       {
         dealii::FullMatrix<double> A(n);
@@ -286,19 +290,67 @@ namespace kessel::lumped
           for (unsigned int j = 0; j < n; ++j)
             A(i, j) = (i == j ? 1. : 0.) - Phi(i, j);
         A.gauss_jordan();
-        A.vmult(x, g);
+        A.vmult(cycle.start, g);
       }
-    std::vector<double> pressure(N);
+    return cycle;
+  }
+
+
+
+  dealii::Vector<double>
+  LinearOutlet::periodic_state(const std::vector<double> &times,
+                               const std::vector<double> &flow) const
+  {
+    return periodic_cycle(times, flow).start;
+  }
+
+
+
+  std::vector<double>
+  LinearOutlet::periodic_pressure(const std::vector<double> &times,
+                                  const std::vector<double> &flow) const
+  {
+    const auto             cycle = periodic_cycle(times, flow);
+    const unsigned int     N     = times.size();
+    dealii::Vector<double> x     = cycle.start, tmp(x.size());
+    std::vector<double>    pressure(N);
     for (unsigned int k = 0; k < N; ++k)
       {
-        pressure[k] = output(x, flow[k], s[k]);
+        pressure[k] = output(x, flow[k], cycle.sources[k]);
         if (k + 1 < N)
           {
-            E[k].vmult(tmp, x);
-            tmp += f[k];
+            cycle.E[k].vmult(tmp, x);
+            tmp += cycle.f[k];
             x = tmp;
           }
       }
     return pressure;
+  }
+
+
+
+  std::complex<double>
+  LinearOutlet::impedance(const double omega) const
+  {
+    // (i omega - M) x = b in real form: [-M, -omega I; omega I, -M].
+    const unsigned int   n = n_states();
+    std::complex<double> z(d, 0.);
+    if (n == 0)
+      return z;
+    dealii::FullMatrix<double> A(2 * n);
+    dealii::Vector<double>     rhs(2 * n), x(2 * n);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        for (unsigned int j = 0; j < n; ++j)
+          A(i, j) = A(n + i, n + j) = -M(i, j);
+        A(i, n + i) = -omega;
+        A(n + i, i) = omega;
+        rhs(i)      = b(i);
+      }
+    A.gauss_jordan();
+    A.vmult(x, rhs);
+    for (unsigned int i = 0; i < n; ++i)
+      z += c(i) * std::complex<double>(x(i), x(n + i));
+    return z;
   }
 } // namespace kessel::lumped

@@ -122,14 +122,19 @@ namespace kessel::periodicity
     const double t_close = c.times.front() + period;
     if (t_close - c.times.back() <= 1e-9 * period)
       return c;
-    const std::size_t k =
-      std::lower_bound(times.begin() + last, times.end(), t_close) -
-      times.begin();
+    // The sample at the cycle's end may lie a rounding error before
+    // t_0 + T (a time accumulated step by step): it is the end sample.
+    const std::size_t k = std::lower_bound(times.begin() + last,
+                                           times.end(),
+                                           t_close - 1e-9 * period) -
+                          times.begin();
     // Periodic closure takes the value after a jump at the cycle's start.
     double v_close = c.values.front();
     if (c.times.size() > 1 && c.times[1] == c.times[0])
       v_close = c.values[1];
-    if (k < times.size())
+    if (k < times.size() && std::abs(times[k] - t_close) <= 1e-9 * period)
+      v_close = values[k];
+    else if (k < times.size())
       {
         const double w = (t_close - times[k - 1]) / (times[k] - times[k - 1]);
         v_close        = (1. - w) * values[k - 1] + w * values[k];

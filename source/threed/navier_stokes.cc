@@ -76,6 +76,22 @@ namespace kessel::threed
 
 
   void
+  NavierStokes::set_rho_infinity(const double rho_infinity)
+  {
+    d->parameters.rho_infinity = rho_infinity;
+  }
+
+
+
+  double
+  NavierStokes::rho_infinity() const
+  {
+    return d->parameters.rho_infinity;
+  }
+
+
+
+  void
   NavierStokes::setup()
   {
     dealii::TimerOutput::Scope scope(d->timer, "setup");

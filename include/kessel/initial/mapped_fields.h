@@ -35,6 +35,17 @@ namespace kessel::initial
                        const CenterlineMap                      &map);
 
   /**
+   * Sets the flow of every centreline point of @p state to @p flows of its
+   * network segment (one value per segment of @p network, cm^3/s; the
+   * segments' point ranges as in sample_oned_solution()).
+   */
+  void
+  replace_segment_flows(const network::VesselNetwork &network,
+                        const CenterlineMap          &map,
+                        const std::vector<double>    &flows,
+                        CenterlineState              &state);
+
+  /**
    * Nodal velocity (cm/s, components 0-2) and pressure (dyn/cm^2,
    * component 3) from a centreline state: p of the node's centreline
    * point; u = 2 (Q/A)(1 - r^2) t with the point's flow Q, section area A

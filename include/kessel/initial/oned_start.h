@@ -7,6 +7,7 @@
 #include <kessel/initial/mapped_fields.h>
 #include <kessel/network/vessel_network.h>
 
+#include <functional>
 #include <map>
 #include <ostream>
 #include <string>
@@ -31,6 +32,11 @@ namespace kessel::initial
     /// from the newest.
     double checkpoint_minutes = 30.;
     bool   resume             = false;
+    /// If set, the flow (cm^3/s) of each network segment to map instead of
+    /// the 1D model's (the 3D model's expected flows at t = 0 of the
+    /// Pressure calibration); the pressure stays the 1D model's.
+    std::function<std::vector<double>(const network::VesselNetwork &)>
+      segment_flows;
   };
 
   /// The 1D solution mapped onto a 3D mesh.

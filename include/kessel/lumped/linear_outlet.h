@@ -6,6 +6,7 @@
 
 #include <kessel/base/time_series.h>
 
+#include <complex>
 #include <functional>
 #include <string>
 #include <vector>
@@ -104,6 +105,34 @@ namespace kessel::lumped
     std::vector<double>
     periodic_pressure(const std::vector<double> &times,
                       const std::vector<double> &flow) const;
+
+    /// The periodic states x_0 at phase 0 (times[0]) of periodic_pressure():
+    /// what a start on the periodic state of a known flow sets.
+    dealii::Vector<double>
+    periodic_state(const std::vector<double> &times,
+                   const std::vector<double> &flow) const;
+
+    /**
+     * The input impedance P/Q (dyn s/cm^5) of a flow oscillating at the
+     * angular frequency @p omega (1/s), sources off: c.(i omega - M)^-1 b +
+     * d. The flow split of a network of such outlets at each harmonic.
+     */
+    std::complex<double>
+    impedance(const double omega) const;
+
+  private:
+    /// The cycle's steps x_{k+1} = E_k x_k + f_k, its sources and x_0.
+    struct PeriodicCycle
+    {
+      std::vector<dealii::FullMatrix<double>> E;
+      std::vector<dealii::Vector<double>>     f;
+      std::vector<std::vector<double>>        sources;
+      dealii::Vector<double>                  start;
+    };
+
+    PeriodicCycle
+    periodic_cycle(const std::vector<double> &times,
+                   const std::vector<double> &flow) const;
   };
 
   /**

@@ -200,6 +200,16 @@ namespace kessel::threed
     void
     set_time_step(double time_step);
 
+    /// The generalised-alpha spectral radius at infinite step for the
+    /// following steps (the steady start's pseudo steps take 0: they damp
+    /// the error by rho_infinity each once the step is large).
+    void
+    set_rho_infinity(double rho_infinity);
+
+    /// The current spectral radius (the Flow parameters' unless changed).
+    double
+    rho_infinity() const;
+
     /**
      * Advances one time step of the Time step parameter. A failed attempt
      * (Newton or FGMRES not converging, a residual that is not finite)
