@@ -381,11 +381,13 @@ namespace kessel::apps
       // plus the rigid network's oscillation (a rigid 3D model forces
       // the inflow's split at once; the compliant 1D model's outlet flows
       // at t = 0 do not even sum to the inflow).
+      // One split serves the map and the outlets' waveforms below.
+      initial::RigidSplit split;
       if (rigid)
         options.segment_flows = [&](const network::VesselNetwork &network) {
-          return initial::rigid_outlet_oscillations(
-                   network, inflow, linear_outlets, 512, &steady_flows)
-            .start_flows;
+          split = initial::rigid_outlet_oscillations(
+            network, inflow, linear_outlets, 512, &steady_flows);
+          return split.start_flows;
         };
       // The finished 1D stage of an interrupted pipeline: its record, if it
       // is complete and of these parameters and this mesh.
@@ -452,10 +454,7 @@ namespace kessel::apps
         }
       if (rigid)
         {
-          const auto split = initial::rigid_outlet_oscillations(start.network,
-                                                                inflow,
-                                                                linear_outlets);
-          rigid_times      = split.times;
+          rigid_times = split.times;
           for (const auto &[name, rcr] : rcrs)
             for (const double f : split.oscillations.at(name))
               rigid_flows.push_back(f);
