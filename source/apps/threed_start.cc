@@ -377,17 +377,21 @@ namespace kessel::apps
         base::TimeSeries(inflow_table.times(), inflow_values, "inflow");
     base::on_root(comm, [&]() {
       auto options = oned_start_options();
-      // The 3D model's expected flows at t = 0 mapped: the steady split
-      // plus the rigid network's oscillation (a rigid 3D model forces
-      // the inflow's split at once; the compliant 1D model's outlet flows
-      // at t = 0 do not even sum to the inflow).
+      // The 3D model's expected state at t = 0 mapped: the flows of the
+      // steady split plus the rigid network's oscillation (a rigid 3D
+      // model forces the inflow's split at once; the compliant 1D model's
+      // outlet flows at t = 0 do not even sum to the inflow), and the
+      // pressures of the outlets' periodic states with the rigid
+      // network's inertial drops (the 1D model's have its waves).
       // One split serves the map and the outlets' waveforms below.
       initial::RigidSplit split;
       if (rigid)
-        options.segment_flows = [&](const network::VesselNetwork &network) {
+        options.segment_states = [&](const network::VesselNetwork &network) {
           split = initial::rigid_outlet_oscillations(
             network, inflow, linear_outlets, 512, &steady_flows);
-          return split.start_flows;
+          return initial::SegmentStates{split.start_flows,
+                                        split.start_inlet_pressures,
+                                        split.start_outlet_pressures};
         };
       // The finished 1D stage of an interrupted pipeline: its record, if it
       // is complete and of these parameters and this mesh.

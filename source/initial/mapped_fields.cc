@@ -63,6 +63,41 @@ namespace kessel::initial
       for (unsigned int j = first; j <= last; ++j)
         f(o + j);
     }
+
+    /// f(s, g, z) for every centreline point g of every segment s of
+    /// @p network, z its arc length from the segment's first point; a
+    /// shared end sample belongs to the segment it starts.
+    template <typename F>
+    void
+    for_segment_points(const network::Centerline    &centerline,
+                       const network::VesselNetwork &network,
+                       const CenterlineMap          &map,
+                       const F                      &f)
+    {
+      std::vector<bool> found(map.n_points(), false);
+      for (unsigned int s = 0; s < network.segments.size(); ++s)
+        {
+          const auto        &v      = network.segments[s];
+          const auto        &branch = centerline.branches[v.branch];
+          const unsigned int o      = map.point_offset[v.branch];
+          for (std::size_t i = v.first_point; i <= v.last_point; ++i)
+            {
+              if (found[o + i] && i == v.last_point)
+                continue;
+              f(s,
+                o + i,
+                branch.arc_length[i] - branch.arc_length[v.first_point]);
+              found[o + i] = true;
+            }
+        }
+      for (unsigned int g = 0; g < map.n_points(); ++g)
+        AssertThrow(found[g],
+                    dealii::ExcMessage(
+                      "Centreline point " + std::to_string(map.sample_of[g]) +
+                      " of branch " +
+                      std::to_string(centerline.branches[map.branch_of[g]].id) +
+                      " lies in no segment of the 1D model."));
+    }
   } // namespace
 
 
@@ -81,62 +116,47 @@ namespace kessel::initial
     CenterlineState state;
     state.flow.assign(map.n_points(), 0.);
     state.pressure.assign(map.n_points(), 0.);
-    std::vector<bool> found(map.n_points(), false);
-    for (unsigned int s = 0; s < network.segments.size(); ++s)
-      {
-        const auto        &v      = network.segments[s];
-        const auto        &branch = centerline.branches[v.branch];
-        const unsigned int o      = map.point_offset[v.branch];
-        for (std::size_t i = v.first_point; i <= v.last_point; ++i)
-          {
-            // A shared end sample belongs to the segment it starts.
-            if (found[o + i] && i == v.last_point)
-              continue;
-            const double z =
-              branch.arc_length[i] - branch.arc_length[v.first_point];
-            state.flow[o + i] = interpolate(segments[s].z, segments[s].flow, z);
-            state.pressure[o + i] =
-              interpolate(segments[s].z, segments[s].pressure, z);
-            found[o + i] = true;
-          }
-      }
-    for (unsigned int g = 0; g < map.n_points(); ++g)
-      AssertThrow(found[g],
-                  dealii::ExcMessage(
-                    "Centreline point " + std::to_string(map.sample_of[g]) +
-                    " of branch " +
-                    std::to_string(centerline.branches[map.branch_of[g]].id) +
-                    " lies in no segment of the 1D model."));
+    for_segment_points(
+      centerline,
+      network,
+      map,
+      [&](const unsigned int s, const unsigned int g, const double z) {
+        state.flow[g]     = interpolate(segments[s].z, segments[s].flow, z);
+        state.pressure[g] = interpolate(segments[s].z, segments[s].pressure, z);
+      });
     return state;
   }
 
 
 
   void
-  replace_segment_flows(const network::VesselNetwork &network,
-                        const CenterlineMap          &map,
-                        const std::vector<double>    &flows,
-                        CenterlineState              &state)
+  replace_segment_states(const network::Centerline    &centerline,
+                         const network::VesselNetwork &network,
+                         const CenterlineMap          &map,
+                         const SegmentStates          &states,
+                         CenterlineState              &state)
   {
-    AssertThrow(flows.size() == network.segments.size(),
+    const std::size_t n = network.segments.size();
+    AssertThrow(states.flow.size() == n && states.inlet_pressure.size() == n &&
+                  states.outlet_pressure.size() == n,
                 dealii::ExcMessage(
-                  "Segment flows: " + std::to_string(flows.size()) +
-                  " values for " + std::to_string(network.segments.size()) +
-                  " segments."));
-    std::vector<bool> done(map.n_points(), false);
-    for (unsigned int s = 0; s < network.segments.size(); ++s)
-      {
-        const auto        &v = network.segments[s];
-        const unsigned int o = map.point_offset[v.branch];
-        for (std::size_t i = v.first_point; i <= v.last_point; ++i)
-          {
-            // A shared end sample belongs to the segment it starts.
-            if (done[o + i] && i == v.last_point)
-              continue;
-            state.flow[o + i] = flows[s];
-            done[o + i]       = true;
-          }
-      }
+                  "Segment states: " + std::to_string(states.flow.size()) +
+                  " flows, " + std::to_string(states.inlet_pressure.size()) +
+                  " and " + std::to_string(states.outlet_pressure.size()) +
+                  " pressures for " + std::to_string(n) + " segments."));
+    for_segment_points(
+      centerline,
+      network,
+      map,
+      [&](const unsigned int s, const unsigned int g, const double z) {
+        const auto  &v      = network.segments[s];
+        const auto  &arc    = centerline.branches[v.branch].arc_length;
+        const double length = arc[v.last_point] - arc[v.first_point];
+        const double w      = length > 0. ? std::clamp(z / length, 0., 1.) : 0.;
+        state.flow[g]       = states.flow[s];
+        state.pressure[g] =
+          (1. - w) * states.inlet_pressure[s] + w * states.outlet_pressure[s];
+      });
   }
 
 

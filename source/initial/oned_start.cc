@@ -63,11 +63,12 @@ namespace kessel::initial
                                        start.network,
                                        summary.final_solution,
                                        start.map);
-    if (options.segment_flows)
-      replace_segment_flows(start.network,
-                            start.map,
-                            options.segment_flows(start.network),
-                            start.state);
+    if (options.segment_states)
+      replace_segment_states(centerline,
+                             start.network,
+                             start.map,
+                             options.segment_states(start.network),
+                             start.state);
     start.fields      = mapped_fields(mesh, centerline, start.map, start.state);
     start.map_seconds = timer.wall_time();
     write_map(options.output_directory + "/map.vtu",

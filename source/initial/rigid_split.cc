@@ -61,9 +61,10 @@ namespace kessel::initial
       if (!s.outlet.empty())
         split.oscillations[s.outlet].assign(n + 1, 0.);
     // The segments' means: the sums of the outlet means below them.
+    std::vector<double> means;
     if (outlet_means != nullptr)
       {
-        split.start_flows.assign(ss.size(), 0.);
+        means.assign(ss.size(), 0.);
         const std::function<double(unsigned int)> mean =
           [&](const unsigned int s) {
             const auto c = children(s);
@@ -79,18 +80,18 @@ namespace kessel::initial
               }
             for (const auto child : c)
               q += mean(child);
-            return split.start_flows[s] = q;
+            return means[s] = q;
           };
         mean(roots[0]);
+        split.start_flows = means;
       }
-    if (constant)
-      return split;
-
+    // The inertial drop L dQ/dt of each segment at t = 0.
+    std::vector<double> drop(ss.size(), 0.);
     std::vector<double> q(n);
     for (unsigned int j = 0; j < n; ++j)
       q[j] = inflow.value(split.times[j]);
     std::vector<complex> Z(ss.size()), Q(ss.size());
-    for (unsigned int k = 1; 2 * k < n; ++k)
+    for (unsigned int k = 1; !constant && 2 * k < n; ++k)
       {
         // The inflow's harmonic k: q(t) = sum_k 2 Re(H_k e^{i omega t}).
         complex H = 0.;
@@ -126,6 +127,9 @@ namespace kessel::initial
               distribute(child, flow / Z[child] / admittance);
           };
         distribute(roots[0], H);
+        for (unsigned int s = 0; s < ss.size(); ++s)
+          drop[s] +=
+            2. * std::real(complex(0., omega * ss[s].inductance) * Q[s]);
         if (outlet_means != nullptr)
           for (unsigned int s = 0; s < ss.size(); ++s)
             split.start_flows[s] += 2. * std::real(Q[s]);
@@ -135,6 +139,42 @@ namespace kessel::initial
               split.oscillations[ss[s].outlet][j] +=
                 2. * std::real(Q[s] * std::polar(1., omega * split.times[j]));
       }
+    if (outlet_means == nullptr)
+      return split;
+    // The pressures at t = 0, from the outlets up.
+    split.start_inlet_pressures.assign(ss.size(), 0.);
+    split.start_outlet_pressures.assign(ss.size(), 0.);
+    const std::function<void(unsigned int)> pressures =
+      [&](const unsigned int s) {
+        const auto c = children(s);
+        double     p = 0.;
+        if (c.empty())
+          {
+            std::vector<double> flow = split.oscillations.at(ss[s].outlet);
+            for (auto &f : flow)
+              f += outlet_means->at(ss[s].outlet);
+            p =
+              outlets.at(ss[s].outlet).periodic_pressure(split.times, flow)[0];
+          }
+        else
+          {
+            // Weighted by the children's mean flows (equally if these
+            // vanish).
+            double weights = 0.;
+            for (const auto child : c)
+              weights += std::abs(means[child]);
+            for (const auto child : c)
+              {
+                pressures(child);
+                p += (weights > 0. ? std::abs(means[child]) / weights :
+                                     1. / c.size()) *
+                     split.start_inlet_pressures[child];
+              }
+          }
+        split.start_outlet_pressures[s] = p;
+        split.start_inlet_pressures[s]  = p + drop[s];
+      };
+    pressures(roots[0]);
     return split;
   }
 } // namespace kessel::initial

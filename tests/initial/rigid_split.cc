@@ -13,7 +13,11 @@
 //   NORMAL_JUNCTIONs; svZeroDSolver JSON) for 25 cycles of 4,000 steps,
 //   within 1e-4 of the oscillation's range (measured 5e-6), and the phase-0
 //   capacitor pressures of the 0D run's mean flows plus the split's
-//   oscillations against the 0D run's own, within 1e-7 (measured 4e-9);
+//   oscillations against the 0D run's own, within 1e-7 (measured 4e-9),
+//   and the pressures at t = 0 of the map (RigidSplit::
+//   start_inlet_pressures and start_outlet_pressures) against the 0D
+//   run's: at the caps within 1e-6, the segments' drops within 0.5 %
+//   (measured 0.1 %);
 // - a constant inflow: no oscillation; a network end without an outlet
 //   model: refused, naming the cap.
 #include <kessel/initial/rigid_split.h>
@@ -34,7 +38,7 @@ namespace
   double
   inflow(const double t)
   {
-    return 20. + 10. * std::sin(2. * M_PI * t) + 4. * std::cos(6. * M_PI * t);
+    return 20. + 10. * std::sin(2. * M_PI * t) + 4. * std::sin(6. * M_PI * t);
   }
 
   lumped::RCRParameters
@@ -256,6 +260,36 @@ main()
                     "yes" :
                     "NO")
               << '\n';
+    // The pressures at both ends of every segment at t = 0: the outlets'
+    // periodic pressures, and up each segment the inertial drop L dQ/dt
+    // (no resistance: the two outlets' mean pressures agree, as the 0D
+    // run's do). The 0D run's dQ/dt at t = 0 is its table's slope before
+    // the last sample, which for this inflow (q'' = 0 at t = 0) is the
+    // smooth one to 0.2 %.
+    double e_outlet = 0., e_drop = 0.;
+    for (unsigned int s = 0; s < 4; ++s)
+      {
+        const auto  &v = model->vessels[s];
+        const double p_in =
+          results.y[0][model->network.pressure_index(v.inlet_connection)];
+        const double p_out =
+          results.y[0][model->network.pressure_index(v.outlet_connection)];
+        if (!pieces[s].cap.empty())
+          e_outlet =
+            std::max(e_outlet,
+                     std::abs(with_means.start_outlet_pressures[s] / p_out -
+                              1.));
+        e_drop = std::max(e_drop,
+                          std::abs((with_means.start_inlet_pressures[s] -
+                                    with_means.start_outlet_pressures[s]) /
+                                     (p_in - p_out) -
+                                   1.));
+      }
+    std::cout << "Y, pressures at t = 0: at the caps = the 0D solver's within "
+                 "1e-6: "
+              << (e_outlet < 1e-6 ? "yes" : "NO")
+              << "; the segments' inertial drops within 0.5 %: "
+              << (e_drop < 5e-3 ? "yes" : "NO") << '\n';
   }
 
   // 4. A constant inflow; a missing outlet model.

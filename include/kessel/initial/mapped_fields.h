@@ -34,16 +34,26 @@ namespace kessel::initial
                        const std::vector<oned::SegmentSolution> &segments,
                        const CenterlineMap                      &map);
 
+  /// A state per network segment at t = 0 (one value per segment of the
+  /// network, in its order): its flow (cm^3/s) and the pressures
+  /// (dyn/cm^2) at its inlet and outlet node.
+  struct SegmentStates
+  {
+    std::vector<double> flow, inlet_pressure, outlet_pressure;
+  };
+
   /**
-   * Sets the flow of every centreline point of @p state to @p flows of its
-   * network segment (one value per segment of @p network, cm^3/s; the
-   * segments' point ranges as in sample_oned_solution()).
+   * Sets every centreline point of @p state to @p states of its network
+   * segment (the segments' point ranges as in sample_oned_solution()):
+   * the segment's flow, and its pressure linear in arc length from the
+   * inlet to the outlet node.
    */
   void
-  replace_segment_flows(const network::VesselNetwork &network,
-                        const CenterlineMap          &map,
-                        const std::vector<double>    &flows,
-                        CenterlineState              &state);
+  replace_segment_states(const network::Centerline    &centerline,
+                         const network::VesselNetwork &network,
+                         const CenterlineMap          &map,
+                         const SegmentStates          &states,
+                         CenterlineState              &state);
 
   /**
    * Nodal velocity (cm/s, components 0-2) and pressure (dyn/cm^2,

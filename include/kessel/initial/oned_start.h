@@ -32,11 +32,10 @@ namespace kessel::initial
     /// from the newest.
     double checkpoint_minutes = 30.;
     bool   resume             = false;
-    /// If set, the flow (cm^3/s) of each network segment to map instead of
-    /// the 1D model's (the 3D model's expected flows at t = 0 of the
-    /// Pressure calibration); the pressure stays the 1D model's.
-    std::function<std::vector<double>(const network::VesselNetwork &)>
-      segment_flows;
+    /// If set, the flow and pressures of each network segment to map
+    /// instead of the 1D model's (the 3D model's expected state at t = 0
+    /// of the Pressure calibration).
+    std::function<SegmentStates(const network::VesselNetwork &)> segment_states;
   };
 
   /// The 1D solution mapped onto a 3D mesh.

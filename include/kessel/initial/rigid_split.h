@@ -21,6 +21,14 @@ namespace kessel::initial
     /// With outlet means: each segment's flow at t = 0 (cm^3/s), its mean
     /// the sum of the means of the outlets below it.
     std::vector<double> start_flows;
+    /// With outlet means: each segment's pressure (dyn/cm^2) at t = 0 at
+    /// its inlet and at its outlet node. At an outlet, the outlet's
+    /// periodic pressure under its expected flow (the mean plus the
+    /// oscillation); up a segment, plus its inertial drop L dQ/dt; at a
+    /// junction, the mean-flow weighted mean of the inlet pressures of the
+    /// segments leaving it (the outlets' means differ by the 3D model's
+    /// losses, which the rigid network does not have).
+    std::vector<double> start_inlet_pressures, start_outlet_pressures;
   };
 
   /**
@@ -48,7 +56,8 @@ namespace kessel::initial
    * @p inflow is positive into the model (cm^3/s, periodic); @p outlets are
    * the outlets' linear systems by cap name, every outlet of @p network
    * among them; @p n_samples the samples per cycle; @p outlet_means, if
-   * given, the outlets' mean flows (cm^3/s) for RigidSplit::start_flows.
+   * given, the outlets' mean flows (cm^3/s) for RigidSplit::start_flows
+   * and the start pressures.
    */
   RigidSplit
   rigid_outlet_oscillations(
