@@ -1,23 +1,27 @@
 #!/usr/bin/python3
 """Map quality: pressure and flow along a centreline path for the 3D
-periodic state and for the 3D field mapped from the periodic 1D solution.
+periodic state and for the 3D fields mapped by the 1D starts.
 
-usage: mapquality.py RESULTS_DIR CENTERLINE.vtp [TRUTH_START]
+usage: mapquality.py RESULTS_DIR CENTERLINE.vtp [TRUTH_START [MAPPED]]
   RESULTS_DIR: the output of `kessel pipeline ... --initial-condition
-  compare` (or any pipeline run with a 1d start and a run of TRUTH_START,
+  compare` (or any pipeline runs with 1d starts and a run of TRUTH_START,
   default zero, that ended periodic).
+  MAPPED: the starts whose maps are compared, comma separated (default
+  1d,1d+calibrated; those without RESULTS_DIR/START/initial/map.vtu are
+  left out).
 writes doc/verification/map_quality.png and prints a table.
 
-The mapped field is RESULTS_DIR/1d/initial/map.vtu. The periodic 3D truth
+The mapped fields are RESULTS_DIR/START/initial/map.vtu. The periodic 3D truth
 is the last field of RESULTS_DIR/TRUTH_START/solution.pvd at a whole
 number of cycles (phase 0, as the map). Stations along CenterlineId 0 of
 the centreline, about every 1.5 cm: the plane through the station normal
 to the centreline cuts each field; the connected piece nearest to the
 station gives Q = integral of u.n dA (cm^3/s) and the area-averaged
-pressure. By construction the mapped field carries the 1D solution: its
-pressure at a node is the 1D pressure of the node's centreline point and
-its flux through each section is scaled to the 1D flow, so the mapped
-curves are the 1D curves sampled by the 3D mesh.
+pressure. By construction a mapped field carries its centreline state: its
+pressure at a node is the pressure of the node's centreline point and
+its flux through each section is scaled to the flow there, so the mapped
+curves are the 1D start's curves sampled by the 3D mesh (1d: the 1D
+solution; 1d+calibrated: the rigid network's flows and pressures).
 """
 import json
 import os
@@ -67,8 +71,14 @@ def section(grid, origin, normal):
     return q, p / area, area
 
 
-def main(results, centerline, truth_start="zero"):
-    mapped = read(os.path.join(results, "1d", "initial", "map.vtu"))
+def main(results, centerline, truth_start="zero",
+         mapped_starts="1d,1d+calibrated"):
+    starts = [m for m in mapped_starts.split(",") if os.path.exists(
+        os.path.join(results, m, "initial", "map.vtu"))]
+    if not starts:
+        sys.exit("no map.vtu of %s in %s" % (mapped_starts, results))
+    mapped = [read(os.path.join(results, m, "initial", "map.vtu"))
+              for m in starts]
     truth_dir = os.path.join(results, truth_start)
     period = json.load(open(os.path.join(truth_dir,
                                          "outlet_bcs.json")))["period_s"]
@@ -91,47 +101,60 @@ def main(results, centerline, truth_start="zero"):
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0),
                                                         axis=1))])
     stations = np.arange(0.5, s[-1] - 0.5, 1.5)
+    # Per station: arc, truth's Q and p, then each map's Q and p.
     rows = []
     for st in stations:
         k = int(np.searchsorted(s, st))
         a, b = path[max(k - 2, 0)], path[min(k + 2, len(path) - 1)]
         normal = (b - a) / np.linalg.norm(b - a)
         origin = path[k]
-        qt, pt, at = section(truth, origin, normal)
-        qm, pm, am = section(mapped, origin, normal)
-        rows.append((st, qt, qm, pt, pm, at, am))
+        qt, pt, _ = section(truth, origin, normal)
+        row = [st, qt, pt]
+        for m in mapped:
+            qm, pm, _ = section(m, origin, normal)
+            row += [qm, pm]
+        rows.append(row)
     rows = np.array(rows)
-    print("3D truth: %s at t = %g s (%d cycles); mapped: 1d/initial/map.vtu"
+    print("3D truth: %s at t = %g s (%d cycles); mapped: %s"
           % (os.path.join(truth_start, f_truth), t_truth,
-             round(t_truth / period)))
-    print("\n| arc length (cm) | Q 3D periodic | Q mapped from 1D |"
-          " p 3D periodic (mmHg) | p mapped from 1D (mmHg) |")
-    print("|---|---|---|---|---|")
+             round(t_truth / period),
+             ", ".join(m + "/initial/map.vtu" for m in starts)))
+    print("\n| arc length (cm) | Q 3D periodic | " +
+          " | ".join("Q " + m for m in starts) + " | p 3D periodic (mmHg) | " +
+          " | ".join("p %s (mmHg)" % m for m in starts) + " |")
+    print("|---" * (2 + 2 * len(starts)) + "|")
     for r in rows:
-        print("| %.1f | %.2f | %.2f | %.1f | %.1f |" %
-              (r[0], r[1], r[2], r[3] / DYN_PER_MMHG, r[4] / DYN_PER_MMHG))
+        q = [r[1]] + [r[3 + 2 * j] for j in range(len(starts))]
+        p = [r[2]] + [r[4 + 2 * j] for j in range(len(starts))]
+        print("| %.1f | " % r[0] + " | ".join("%.2f" % v for v in q) +
+              " | " + " | ".join("%.2f" % (v / DYN_PER_MMHG) for v in p) +
+              " |")
     # Flow differences against the cycle-mean inflow (at phase 0 the flow
     # itself may be near zero).
     history = read_csv(os.path.join(truth_dir, "outlets.csv"))
     inflow = min(np.mean([float(r[c]) for r in history])
                  for c in history[0] if c.startswith("Q_"))
-    dq = np.abs(rows[:, 1] - rows[:, 2]).max()
-    dp = np.abs(rows[:, 3] - rows[:, 4]) / rows[:, 3]
-    print("\nlargest flow difference %.3f cm^3/s (cycle-mean inflow %.1f"
-          " cm^3/s); pressure difference %.1f %% on average, %.1f %% at most"
-          % (dq, abs(inflow), 100 * dp.mean(), 100 * dp.max()))
+    print()
+    for j, m in enumerate(starts):
+        dq = np.abs(rows[:, 1] - rows[:, 3 + 2 * j]).max()
+        dp = np.abs(rows[:, 2] - rows[:, 4 + 2 * j]) / rows[:, 2]
+        print("%s: largest flow difference %.3f cm^3/s (cycle-mean inflow"
+              " %.1f cm^3/s); pressure difference %.1f %% on average, %.1f %%"
+              " at most" % (m, dq, abs(inflow), 100 * dp.mean(),
+                            100 * dp.max()))
 
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(6, 6), sharex=True)
-    ax1.plot(rows[:, 0], rows[:, 3] / DYN_PER_MMHG, "o-",
+    ax1.plot(rows[:, 0], rows[:, 2] / DYN_PER_MMHG, "o-",
              label="3D periodic state")
-    ax1.plot(rows[:, 0], rows[:, 4] / DYN_PER_MMHG, "s--",
-             label="3D mapped from the periodic 1D")
+    ax2.plot(rows[:, 0], rows[:, 1], "o-", label="3D periodic state")
+    for j, (m, style) in enumerate(zip(starts, ["s--", "^:", "v-."])):
+        ax1.plot(rows[:, 0], rows[:, 4 + 2 * j] / DYN_PER_MMHG, style,
+                 label="mapped by the %s start" % m)
+        ax2.plot(rows[:, 0], rows[:, 3 + 2 * j], style,
+                 label="mapped by the %s start" % m)
     ax1.set_ylabel("section pressure (mmHg)")
     ax1.legend()
     ax1.grid(alpha=0.3)
-    ax2.plot(rows[:, 0], rows[:, 1], "o-", label="3D periodic state")
-    ax2.plot(rows[:, 0], rows[:, 2], "s--",
-             label="3D mapped from the periodic 1D")
     ax2.set_xlabel("arc length along centreline path 0 (cm)")
     ax2.set_ylabel("section flow u.n (cm^3/s)")
     ax2.grid(alpha=0.3)

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 
@@ -387,8 +388,12 @@ namespace kessel::apps
       initial::RigidSplit split;
       if (rigid)
         options.segment_states = [&](const network::VesselNetwork &network) {
-          split = initial::rigid_outlet_oscillations(
-            network, inflow, linear_outlets, 512, &steady_flows);
+          split = initial::rigid_outlet_oscillations(network,
+                                                     inflow,
+                                                     linear_outlets,
+                                                     512,
+                                                     &steady_flows,
+                                                     flow.time_step);
           return initial::SegmentStates{split.start_flows,
                                         split.start_inlet_pressures,
                                         split.start_outlet_pressures};
@@ -534,6 +539,30 @@ namespace kessel::apps
               log << " -> " << calibrated_pc[name]
                   << " (and the rigid network's waveform)";
             log << " dyn/cm^2\n" << std::defaultfloat;
+          }
+        // The expected flows for the record (and a plot against the run's
+        // outlets.csv).
+        if (n > 0 && dealii::Utilities::MPI::this_mpi_process(comm) == 0)
+          {
+            std::ofstream out(output_directory + "/initial/rigid_network.csv");
+            out << "time";
+            for (const auto &[name, rcr] : rcrs)
+              out << ",Q_" << name;
+            for (const auto &[name, network] : networks)
+              out << ",Q_" << name;
+            out << '\n' << std::setprecision(10);
+            std::vector<std::string> names;
+            for (const auto &[name, rcr] : rcrs)
+              names.push_back(name);
+            for (const auto &[name, network] : networks)
+              names.push_back(name);
+            for (std::size_t j = 0; j < n; ++j)
+              {
+                out << rigid_times[j];
+                for (std::size_t o = 0; o < names.size(); ++o)
+                  out << ',' << steady_flow(names[o]) + rigid_flows[o * n + j];
+                out << '\n';
+              }
           }
         if (n > 0)
           for (const auto &[name, network] : networks)

@@ -67,6 +67,12 @@ namespace kessel::base
     wrapped         = t0 + std::fmod(t - t0, T);
     if (wrapped < t0)
       wrapped += T;
+    // A time a rounding error short of a whole number of periods is at
+    // phase 0, as the whole number itself is: times summed over steps
+    // would otherwise take a table's last value at some cycle ends and its
+    // first at others, and the two differ if the table is not periodic.
+    if (wrapped - t0 > T * (1. - 1e-9))
+      wrapped = t0;
     // upper_bound gives the first sample after the time; the interval
     // starts one before it.
     const auto it =

@@ -14,7 +14,8 @@ namespace kessel::initial
     const base::TimeSeries                            &inflow,
     const std::map<std::string, lumped::LinearOutlet> &outlets,
     const unsigned int                                 n_samples,
-    const std::map<std::string, double>               *outlet_means)
+    const std::map<std::string, double>               *outlet_means,
+    const double                                       slope_step)
   {
     using complex         = std::complex<double>;
     const unsigned int n  = std::max(4u, n_samples);
@@ -85,7 +86,7 @@ namespace kessel::initial
         mean(roots[0]);
         split.start_flows = means;
       }
-    // The inertial drop L dQ/dt of each segment at t = 0.
+    // The inertial drop L dQ/dt of each segment at t = 0 (its end).
     std::vector<double> drop(ss.size(), 0.);
     std::vector<double> q(n);
     for (unsigned int j = 0; j < n; ++j)
@@ -127,9 +128,12 @@ namespace kessel::initial
               distribute(child, flow / Z[child] / admittance);
           };
         distribute(roots[0], H);
+        // L times the flow's slope over the step before the cycle's end
+        // (RigidSplit::start_inlet_pressures).
+        const double h = slope_step > 0. ? slope_step : T / n;
         for (unsigned int s = 0; s < ss.size(); ++s)
-          drop[s] +=
-            2. * std::real(complex(0., omega * ss[s].inductance) * Q[s]);
+          drop[s] += ss[s].inductance * 2. *
+                     std::real(Q[s] * (1. - std::polar(1., -omega * h))) / h;
         if (outlet_means != nullptr)
           for (unsigned int s = 0; s < ss.size(); ++s)
             split.start_flows[s] += 2. * std::real(Q[s]);

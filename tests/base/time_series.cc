@@ -1,10 +1,14 @@
 // Periodic tables: linear interpolation, wrapping into the period (also for
 // negative times and tables not starting at 0), derivative, and the time
-// average against the exact integral of the piecewise-linear interpolant.
+// average against the exact integral of the piecewise-linear interpolant;
+// a table whose last value is not its first (SimVascular's demo inflow):
+// at every whole number of periods, summed over steps with their rounding
+// errors or not, its first value.
 
 #include <kessel/base/time_series.h>
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 
 int
@@ -33,6 +37,23 @@ main()
   // Exact time average of the triangle: 2; arithmetic sample mean: 4/3.
   std::cout << "time average " << q.time_average() << " (exact 2), sample mean "
             << q.sample_mean() << " (exact 1.33333)\n";
+  {
+    // 1.8682 at 0 s, 1.0367 at the period's end, 0.588 s (the demo's).
+    const TimeSeries jump({0., 0.3, 0.588}, {1.8682, 20., 1.0367}, "jump");
+    double           t = 0., largest = 0.;
+    for (unsigned int n = 1; n <= 1000; ++n)
+      {
+        t += 0.00588;
+        if (n % 100 == 0)
+          largest = std::max(largest, std::abs(jump.value(t) - 1.8682));
+      }
+    std::cout << "non-periodic table at 10 cycle ends summed over 100 steps "
+                 "each (t = "
+              << std::setprecision(17) << t << std::setprecision(6)
+              << " s): its first value: " << (largest < 1e-9 ? "yes" : "NO")
+              << "; just before the end: " << jump.value(0.588 - 1e-6)
+              << '\n';
+  }
   const TimeSeries c(7.5);
   std::cout << "constant: " << c.value(123.4) << ", period " << c.period()
             << ", average " << c.time_average() << '\n';

@@ -24,7 +24,11 @@ namespace kessel::initial
     /// With outlet means: each segment's pressure (dyn/cm^2) at t = 0 at
     /// its inlet and at its outlet node. At an outlet, the outlet's
     /// periodic pressure under its expected flow (the mean plus the
-    /// oscillation); up a segment, plus its inertial drop L dQ/dt; at a
+    /// oscillation); up a segment, plus its inertial drop L dQ/dt, dQ/dt
+    /// the slope over the step before the cycle's end (phase 0 of a
+    /// periodic run is a cycle's end, where an inflow table's slope jumps
+    /// and may even hold a jump of its own, if its last value is not its
+    /// first; the Fourier series' derivative would give neither side); at a
     /// junction, the mean-flow weighted mean of the inlet pressures of the
     /// segments leaving it (the outlets' means differ by the 3D model's
     /// losses, which the rigid network does not have).
@@ -57,7 +61,8 @@ namespace kessel::initial
    * the outlets' linear systems by cap name, every outlet of @p network
    * among them; @p n_samples the samples per cycle; @p outlet_means, if
    * given, the outlets' mean flows (cm^3/s) for RigidSplit::start_flows
-   * and the start pressures.
+   * and the start pressures; @p slope_step the step (s) of the start
+   * pressures' dQ/dt (the run's time step; 0: one sample interval).
    */
   RigidSplit
   rigid_outlet_oscillations(
@@ -65,7 +70,8 @@ namespace kessel::initial
     const base::TimeSeries                            &inflow,
     const std::map<std::string, lumped::LinearOutlet> &outlets,
     unsigned int                                       n_samples    = 512,
-    const std::map<std::string, double>               *outlet_means = nullptr);
+    const std::map<std::string, double>               *outlet_means = nullptr,
+    double                                             slope_step   = 0.);
 } // namespace kessel::initial
 
 #endif
