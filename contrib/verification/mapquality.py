@@ -51,8 +51,15 @@ def section(grid, origin, normal):
     cut = vtk.vtkCutter()
     cut.SetInputData(grid)
     cut.SetCutFunction(plane)
+    # The cut's polygons (and a parallel field's pieces) share no points
+    # until merged: without this the connected piece nearest to the
+    # station is a single polygon.
+    clean = vtk.vtkCleanPolyData()
+    clean.SetInputConnection(cut.GetOutputPort())
+    clean.ToleranceIsAbsoluteOn()
+    clean.SetAbsoluteTolerance(1e-6)
     conn = vtk.vtkPolyDataConnectivityFilter()
-    conn.SetInputConnection(cut.GetOutputPort())
+    conn.SetInputConnection(clean.GetOutputPort())
     conn.SetExtractionModeToClosestPointRegion()
     conn.SetClosestPoint(origin)
     calc = vtk.vtkArrayCalculator()
@@ -122,7 +129,7 @@ def main(results, centerline, truth_start="zero",
     print("\n| arc length (cm) | Q 3D periodic | " +
           " | ".join("Q " + m for m in starts) + " | p 3D periodic (mmHg) | " +
           " | ".join("p %s (mmHg)" % m for m in starts) + " |")
-    print("|---" * (2 + 2 * len(starts)) + "|")
+    print("|---" * (3 + 2 * len(starts)) + "|")
     for r in rows:
         q = [r[1]] + [r[3 + 2 * j] for j in range(len(starts))]
         p = [r[2]] + [r[4 + 2 * j] for j in range(len(starts))]
