@@ -22,25 +22,45 @@
 
 namespace kessel::apps
 {
+  namespace
+  {
+    /// The starts `compare` runs in turn, and the other valid starts.
+    const std::vector<std::string> compared_starts = {"zero",
+                                                      "steady",
+                                                      "1d",
+                                                      "1d+stokes",
+                                                      "1d+calibrated",
+                                                      "zero+newton",
+                                                      "steady+newton",
+                                                      "1d+newton"};
+    const std::vector<std::string> other_starts    = {
+         "1d+stokes+calibrated",
+         "1d+stokes+newton",
+         "1d+calibrated+newton",
+         "1d+stokes+calibrated+newton"};
+  } // namespace
+
+
+
   void
   declare_pipeline_parameters(dealii::ParameterHandler &prm)
   {
+    std::string starts;
+    for (const auto *list : {&compared_starts, &other_starts})
+      for (const auto &start : *list)
+        starts += start + "|";
     prm.enter_subsection("Pipeline");
     prm.declare_entry(
       "Initial condition",
       "1d+calibrated",
-      dealii::Patterns::Selection(
-        "zero|steady|1d|1d+stokes|1d+calibrated|"
-        "1d+stokes+calibrated|zero+newton|steady+newton|"
-        "1d+newton|1d+stokes+newton|1d+calibrated+newton|"
-        "1d+stokes+calibrated+newton|compare"),
+      dealii::Patterns::Selection(starts + "compare"),
       "The 3D run's start (see Navier-Stokes / Initial "
       "condition; 1d: the mapped 1D velocity as it is, "
       "+stokes: made divergence free by the Stokes "
       "projection; +calibrated: capacitors charged for the "
       "3D model's flow from a steady 3D solve and the rigid "
       "vessel network (Pressure calibration = steady; the "
-      "default: periodic by pressure after two cycles on the "
+      "default: periodic by pressure after one cycle on the "
       "SimVascular demo aorta, where 1d needs three); +newton: "
       "with the surrogate-Newton outlet state acceleration), or "
       "compare: zero, steady, 1d, 1d+stokes, 1d+calibrated "
@@ -212,27 +232,17 @@ namespace kessel::apps
         choice = prm.get("Initial condition");
       const bool plots = prm.get_bool("Plots");
       prm.leave_subsection();
-      const std::vector<std::string> all    = {"zero",
-                                               "steady",
-                                               "1d",
-                                               "1d+stokes",
-                                               "1d+calibrated",
-                                               "zero+newton",
-                                               "steady+newton",
-                                               "1d+newton"};
-      const std::vector<std::string> others = {"1d+stokes+calibrated",
-                                               "1d+stokes+newton",
-                                               "1d+calibrated+newton",
-                                               "1d+stokes+calibrated+newton"};
-      AssertThrow(choice == "compare" ||
-                    std::find(all.begin(), all.end(), choice) != all.end() ||
-                    std::find(others.begin(), others.end(), choice) !=
-                      others.end(),
-                  dealii::ExcMessage(
-                    "kessel pipeline: the initial condition '" + choice +
-                    "' is not zero, steady, 1d (1d optionally +stokes, "
-                    "then optionally +calibrated; each optionally +newton) "
-                    "or compare."));
+      AssertThrow(
+        choice == "compare" ||
+          std::find(compared_starts.begin(), compared_starts.end(), choice) !=
+            compared_starts.end() ||
+          std::find(other_starts.begin(), other_starts.end(), choice) !=
+            other_starts.end(),
+        dealii::ExcMessage(
+          "kessel pipeline: the initial condition '" + choice +
+          "' is not zero, steady, 1d (1d optionally +stokes, "
+          "then optionally +calibrated; each optionally +newton) "
+          "or compare."));
       AssertThrow(prm.get("Model") == "navier-stokes",
                   dealii::ExcMessage("kessel pipeline: " + filename +
                                      " must set Model = navier-stokes."));
@@ -253,7 +263,8 @@ namespace kessel::apps
       run.until_periodic                            = true;
       const std::string              base_directory = run.output_directory;
       const std::vector<std::string> conditions =
-        choice == "compare" ? all : std::vector<std::string>{choice};
+        choice == "compare" ? compared_starts :
+                              std::vector<std::string>{choice};
 
       const auto mpi = base::initialise_mpi();
       const bool root =

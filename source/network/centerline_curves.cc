@@ -209,6 +209,62 @@ namespace kessel::network::internal
           i = b;
         }
 
+    // Where the section is not round the largest inscribed sphere is not
+    // unique: every point of the ridge of the wall distance R is medial.
+    // VMTK's line, the path of least integral of ds / R over the medial
+    // set, takes the shortest of them, on the inside of a bend; here each
+    // clean point moves within its normal plane to lower its share of
+    // that integral, keeping within ridge_tolerance of its centred R (on
+    // a round section that allows a small fraction of the radius, which
+    // the integral takes only at bends tighter than twice the radius).
+    if (options.ridge_tolerance > 0.)
+      {
+        std::vector<double> R(n + 1);
+        for (unsigned int i = 0; i <= n; ++i)
+          R[i] = sections.nearest_wall_vertex(curve.x[i]).second;
+        const std::vector<double> centred = R;
+        for (unsigned int pass = 0; pass < 3; ++pass)
+          for (unsigned int i = 1; i < n; ++i)
+            {
+              if (!curve.clean[i] || i * curve.h < start_zone ||
+                  (n - i) * curve.h < end_zone || R[i] <= 0.)
+                continue;
+              const auto cost = [&](const Point &y, const double r) {
+                return y.distance(curve.x[i - 1]) * (1. / R[i - 1] + 1. / r) +
+                       y.distance(curve.x[i + 1]) * (1. / r + 1. / R[i + 1]);
+              };
+              const Vector &t    = curve.t[i];
+              const Vector  a    = std::abs(t[0]) < 0.9 ? Vector({1., 0., 0.}) :
+                                                          Vector({0., 1., 0.});
+              const Vector  e1   = unit(a - (a * t) * t);
+              const Vector  e2   = dealii::cross_product_3d(t, e1);
+              double        best = cost(curve.x[i], R[i]);
+              for (double step = 0.05 * centred[i]; step > 2e-3 * centred[i];)
+                {
+                  bool moved = false;
+                  for (unsigned int k = 0; k < 8 && !moved; ++k)
+                    {
+                      const double phi = k * M_PI / 4.;
+                      const Point  y = curve.x[i] + step * (std::cos(phi) * e1 +
+                                                           std::sin(phi) * e2);
+                      const double r = sections.nearest_wall_vertex(y).second;
+                      if (r < (1. - options.ridge_tolerance) * centred[i])
+                        continue;
+                      const double c = cost(y, r);
+                      if (c < best)
+                        {
+                          best       = c;
+                          curve.x[i] = y;
+                          R[i]       = r;
+                          moved      = true;
+                        }
+                    }
+                  if (!moved)
+                    step *= 0.5;
+                }
+            }
+      }
+
     // The centres carry the jitter of the wall's triangles (a hundredth
     // of a radius on a segmented surface, at points a tenth of a radius
     // apart: 4 % more length). Smoothed over a quarter radius, which

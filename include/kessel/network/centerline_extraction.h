@@ -29,6 +29,12 @@ namespace kessel::network
     /// Passes that move every point to the centre of the largest
     /// inscribed sphere in its normal plane (at least 1).
     unsigned int recentring_passes = 2;
+    /// On a ridge of the wall distance (a section that is not round) the
+    /// points move, within their normal planes, to the shortest line in
+    /// the sense of VMTK's (least integral of ds / R), among the positions
+    /// whose wall distance is within this fraction of the centred one
+    /// (0: no ridge pass).
+    double ridge_tolerance = 0.02;
   };
 
   /// What the extraction did, for the log and the tests.
