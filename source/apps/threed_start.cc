@@ -544,18 +544,17 @@ namespace kessel::apps
         // outlets.csv).
         if (n > 0 && dealii::Utilities::MPI::this_mpi_process(comm) == 0)
           {
-            std::ofstream out(output_directory + "/initial/rigid_network.csv");
-            out << "time";
-            for (const auto &[name, rcr] : rcrs)
-              out << ",Q_" << name;
-            for (const auto &[name, network] : networks)
-              out << ",Q_" << name;
-            out << '\n' << std::setprecision(10);
+            // The outlets in rigid_flows' order.
             std::vector<std::string> names;
             for (const auto &[name, rcr] : rcrs)
               names.push_back(name);
             for (const auto &[name, network] : networks)
               names.push_back(name);
+            std::ofstream out(output_directory + "/initial/rigid_network.csv");
+            out << "time";
+            for (const auto &name : names)
+              out << ",Q_" << name;
+            out << '\n' << std::setprecision(10);
             for (std::size_t j = 0; j < n; ++j)
               {
                 out << rigid_times[j];
