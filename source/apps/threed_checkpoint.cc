@@ -58,7 +58,7 @@ namespace kessel::apps
     std::ofstream out(filename);
     AssertThrow(out, dealii::ExcMessage("Cannot write " + filename));
     out << "step,time,dt,substeps,newton_iterations,linear_iterations,"
-           "retries,wall_s\n";
+           "retries,wall_s,mass_balance,wall_flow,wall_volume\n";
     for (const auto &line : kept)
       out << line << '\n';
     return out;

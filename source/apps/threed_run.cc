@@ -439,11 +439,14 @@ namespace kessel::apps
         const threed::StepReport r = solver.advance();
         for (const auto &retry : r.retries)
           print << "Step " << r.step << ": " << retry << "; retried\n";
+        const double wall_volume = solver.wall_volume_change(); // collective
         if (root)
           steps << r.step << ',' << std::setprecision(12) << r.time << ','
                 << r.dt << ',' << r.substeps << ',' << r.newton_iterations
                 << ',' << r.linear_iterations << ',' << r.retries.size() << ','
-                << std::setprecision(4) << r.wall_time << std::endl;
+                << std::setprecision(4) << r.wall_time << ','
+                << std::setprecision(6) << r.mass_balance << ',' << r.wall_flow
+                << ',' << wall_volume << std::endl;
         if (!r.converged)
           {
             // The solver is back at the last good step: keep it.

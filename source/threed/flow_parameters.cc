@@ -103,6 +103,7 @@ namespace kessel::threed
                       "reported as failed.");
     prm.leave_subsection();
     LinearSolverParameters::declare_parameters(prm);
+    WallParameters::declare_parameters(prm);
   }
 
 
@@ -133,6 +134,7 @@ namespace kessel::threed
     reuse_tangent = prm.get("Tangent") == "once per step";
     prm.leave_subsection();
     linear.parse_parameters(prm);
+    wall.parse_parameters(prm);
     if (linear.tolerance == 0.)
       linear.tolerance = residual_tolerance;
   }

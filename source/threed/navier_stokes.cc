@@ -10,7 +10,6 @@
 #include <deal.II/lac/block_sparsity_pattern.h>
 #include <deal.II/lac/solver_control.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
-#include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
 #include <kessel/threed/backflow.h>
@@ -23,8 +22,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -170,14 +167,17 @@ namespace kessel::threed
       d->fe->component_mask(velocities);
     d->zero_constraints.clear();
     d->zero_constraints.reinit(relevant);
+    // No slip on rigid walls; a membrane wall moves (only the inlet's rim,
+    // an inlet dof, is held).
     for (const unsigned int id : d->wall_ids)
-      dealii::VectorTools::interpolate_boundary_values(
-        *d->mapping,
-        d->dof,
-        id,
-        dealii::Functions::ZeroFunction<3>(4),
-        d->zero_constraints,
-        velocity_mask);
+      if (!d->parameters.wall.cmm)
+        dealii::VectorTools::interpolate_boundary_values(
+          *d->mapping,
+          d->dof,
+          id,
+          dealii::Functions::ZeroFunction<3>(4),
+          d->zero_constraints,
+          velocity_mask);
     if (d->inlet)
       dealii::VectorTools::interpolate_boundary_values(
         *d->mapping,
@@ -313,6 +313,7 @@ namespace kessel::threed
           d->inlet->set_outward_normal(cap.normal);
       }
 
+    setup_wall();
     d->out << "3D mesh: " << d->mesh.triangulation->n_global_active_cells()
            << (simplex ? " tetrahedra, " : " hexahedra, ")
            << d->mesh.triangulation->n_vertices() << " vertices on rank 0, "
@@ -338,15 +339,22 @@ namespace kessel::threed
         dealii::VectorTools::interpolate_boundary_values(
           *d->mapping, d->dof, d->inlet_id, *d->inlet, values, velocity_mask);
       }
-    // No slip wins on the inlet rim.
-    for (const unsigned int id : d->wall_ids)
-      dealii::VectorTools::interpolate_boundary_values(
-        *d->mapping,
-        d->dof,
-        id,
-        dealii::Functions::ZeroFunction<3>(4),
-        values,
-        velocity_mask);
+    // No slip wins on the inlet rim (a membrane's rim is held).
+    if (d->parameters.wall.cmm)
+      {
+        for (auto &[i, v] : values)
+          if (d->wall_dofs.is_element(i))
+            v = 0.;
+      }
+    else
+      for (const unsigned int id : d->wall_ids)
+        dealii::VectorTools::interpolate_boundary_values(
+          *d->mapping,
+          d->dof,
+          id,
+          dealii::Functions::ZeroFunction<3>(4),
+          values,
+          velocity_mask);
     for (const auto &[i, v] : values)
       if (d->solution.locally_owned_elements().is_element(i))
         d->solution(i) = v;
@@ -471,6 +479,8 @@ namespace kessel::threed
                                                            dofs,
                                                            d->rhs);
         }
+    if (d->parameters.wall.cmm)
+      assemble_wall(with_matrix);
     if (with_matrix)
       d->jacobian.compress(dealii::VectorOperation::add);
     d->rhs.compress(dealii::VectorOperation::add);
@@ -529,10 +539,7 @@ namespace kessel::threed
   NavierStokes::evaluate(const std::vector<dealii::Point<3>> &points,
                          std::vector<bool>                   *inside) const
   {
-    d->current = d->old_solution;
-    if (!d->point_values)
-      d->point_values = std::make_unique<PointValues>(*d->mapping, d->dof);
-    return d->point_values->evaluate(points, d->current, inside);
+    return d->evaluate(d->old_solution, points, inside);
   }
 
 
@@ -549,46 +556,5 @@ namespace kessel::threed
   NavierStokes::timer()
   {
     return d->timer;
-  }
-
-
-
-  void
-  NavierStokes::write_fields(const std::string &directory)
-  {
-    dealii::TimerOutput::Scope scope(d->timer, "output");
-    d->evaluation                  = d->old_solution;
-    std::vector<std::string> names = {"velocity",
-                                      "velocity",
-                                      "velocity",
-                                      "pressure"};
-    std::vector<
-      dealii::DataComponentInterpretation::DataComponentInterpretation>
-      interpretation(
-        3, dealii::DataComponentInterpretation::component_is_part_of_vector);
-    interpretation.push_back(
-      dealii::DataComponentInterpretation::component_is_scalar);
-    dealii::DataOut<3> data_out;
-    data_out.attach_dof_handler(d->dof);
-    data_out.add_data_vector(d->evaluation,
-                             names,
-                             dealii::DataOut<3>::type_dof_data,
-                             interpretation);
-    dealii::Vector<float> subdomain(d->mesh.triangulation->n_active_cells());
-    subdomain = dealii::Utilities::MPI::this_mpi_process(d->comm);
-    data_out.add_data_vector(subdomain, "rank");
-    data_out.build_patches(*d->mapping);
-    const std::string pvtu = data_out.write_vtu_with_pvtu_record(
-      directory + "/", "solution", d->output_count++, d->comm, 5);
-    d->pvd_records.emplace_back(d->time, pvtu);
-    if (dealii::Utilities::MPI::this_mpi_process(d->comm) == 0)
-      {
-        const std::string name = directory + "/solution.pvd";
-        {
-          std::ofstream pvd(name + ".tmp");
-          dealii::DataOutBase::write_pvd_record(pvd, d->pvd_records);
-        }
-        std::filesystem::rename(name + ".tmp", name);
-      }
   }
 } // namespace kessel::threed

@@ -144,7 +144,26 @@ namespace kessel::threed
     std::vector<unsigned int>  cell_dof_position;
     /// Point evaluation (built on first use).
     mutable std::unique_ptr<PointValues> point_values;
-    unsigned int                         output_count = 0;
+    /// The four components of @p v at @p points (collective; through the
+    /// ghosted vector current, so not during a step).
+    std::vector<dealii::Tensor<1, 4>>
+    evaluate(const BlockVector                   &v,
+             const std::vector<dealii::Point<3>> &points,
+             std::vector<bool>                   *inside = nullptr)
+    {
+      current = v;
+      if (!point_values)
+        point_values = std::make_unique<PointValues>(*mapping, dof);
+      return point_values->evaluate(points, current, inside);
+    }
+    unsigned int output_count = 0;
+    /// The membrane wall (Wall model = cmm): the velocity dofs on wall
+    /// faces (locally relevant), a mask that is 1 on the owned ones, the
+    /// flux weights int_wall N n, the committed displacement d_n and, ghosted,
+    /// d at n+alpha_f of the current iterate.
+    dealii::IndexSet wall_dofs;
+    BlockVector      wall_mask, wall_weights, displacement;
+    BlockVector      displacement_level;
     /// The Stokes equations (project_velocity): no convection, SUPG or
     /// backflow terms.
     bool stokes = false;

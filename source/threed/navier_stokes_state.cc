@@ -181,8 +181,10 @@ namespace kessel::threed
   {
     State state;
     state.values = gather_by_vertex(*d, {&d->old_solution, &d->old_rate});
-    state.time   = d->time;
-    state.step   = d->step;
+    if (d->parameters.wall.cmm)
+      state.wall_displacement = gather_by_vertex(*d, {&d->displacement});
+    state.time           = d->time;
+    state.step           = d->step;
     state.largest_inflow = d->largest_inflow;
     state.output_count   = d->output_count;
     state.pvd_records    = d->pvd_records;
@@ -232,7 +234,15 @@ namespace kessel::threed
         rebuild_preconditioner_from_origin();
       }
     scatter_by_vertex(*d, state.values, {&d->solution, &d->old_rate});
-    d->old_solution   = d->solution;
+    d->old_solution = d->solution;
+    if (d->parameters.wall.cmm)
+      {
+        AssertThrow(!state.wall_displacement.empty(),
+                    dealii::ExcMessage("Checkpoint: Wall model = cmm, but "
+                                       "the checkpoint is of a rigid-wall "
+                                       "run."));
+        scatter_by_vertex(*d, state.wall_displacement, {&d->displacement});
+      }
     d->time           = state.time;
     d->step           = state.step;
     d->largest_inflow = state.largest_inflow;

@@ -45,6 +45,7 @@ namespace kessel::threed
     level         = d->old_rate;
     level.sadd(1. - alpha_m, alpha_m, rate_new);
     d->rate = level;
+    compute_wall_level(dt);
   }
 
 
@@ -215,11 +216,12 @@ namespace kessel::threed
     d->committed_age    = age;
     d->committed_origin = d->origin;
 
+    report.wall_flow             = commit_wall(dt);
     d->old_rate                  = rate_new;
     d->old_solution              = d->solution;
     d->time                      = t_new;
     const auto [balance, inflow] = commit_caps();
-    report.mass_balance          = balance;
+    report.mass_balance          = balance + report.wall_flow;
     // Relative to the largest inflow so far: at an instant of zero inflow
     // the imbalance is round-off over round-off.
     d->largest_inflow = std::max(d->largest_inflow, inflow);

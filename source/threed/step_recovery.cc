@@ -42,7 +42,7 @@ namespace kessel::threed
     // fails).
     struct Saved
     {
-      BlockVector              solution, rate;
+      BlockVector              solution, rate, displacement;
       double                   time = 0., largest_inflow = 0.;
       std::vector<std::string> outlets;
       // What a checkpoint of the step before saves of the preconditioner
@@ -55,6 +55,7 @@ namespace kessel::threed
       saved                 = std::make_unique<Saved>();
       saved->solution       = d->old_solution;
       saved->rate           = d->old_rate;
+      saved->displacement   = d->displacement;
       saved->time           = d->time;
       saved->largest_inflow = d->largest_inflow;
       saved->age            = d->committed_age;
@@ -77,6 +78,7 @@ namespace kessel::threed
       d->old_solution     = saved->solution;
       d->solution         = saved->solution;
       d->old_rate         = saved->rate;
+      d->displacement     = saved->displacement;
       d->time             = saved->time;
       d->largest_inflow   = saved->largest_inflow;
       d->committed_age    = saved->age;

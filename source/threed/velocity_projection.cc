@@ -121,6 +121,7 @@ namespace kessel::threed
     const double             time = d->time, largest_inflow = d->largest_inflow;
     const unsigned int       step = d->step;
     const BlockVector        start(d->old_solution);
+    const BlockVector        displacement(d->displacement);
     std::vector<std::string> states;
     for (const auto &cap : d->caps)
       if (cap.outlet)
@@ -162,6 +163,7 @@ namespace kessel::threed
     d->old_solution.block(1) = start.block(1);
     d->solution              = d->old_solution;
     d->old_rate              = 0.;
+    d->displacement          = displacement;
     d->time                  = time;
     d->step                  = step;
     d->largest_inflow        = largest_inflow;

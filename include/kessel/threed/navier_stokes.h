@@ -12,6 +12,7 @@
 #include <kessel/threed/flow_mesh.h>
 #include <kessel/threed/inflow.h>
 #include <kessel/threed/linear_solver.h>
+#include <kessel/threed/membrane_wall.h>
 
 #include <boost/serialization/version.hpp>
 
@@ -51,6 +52,8 @@ namespace kessel::threed
     /// Testing: the first attempt of this step fails (0: none).
     unsigned int           fail_step = 0;
     LinearSolverParameters linear;
+    /// The vessel wall: rigid or a membrane (coupled momentum method).
+    WallParameters wall;
 
     static void
     declare_parameters(dealii::ParameterHandler &prm);
@@ -66,9 +69,11 @@ namespace kessel::threed
     unsigned int newton_iterations = 0, linear_iterations = 0;
     double       momentum_residual = 0., continuity_residual = 0.;
     double       relative_residual = 0., relative_increment = 0.;
-    /// Sum of all cap flows (cm^3/s) and that sum over the largest inflow
-    /// of the run so far.
+    /// Sum of all cap flows and the wall's volume rate (cm^3/s), and that
+    /// sum over the largest inflow of the run so far.
     double mass_balance = 0., relative_mass_balance = 0.;
+    /// The wall's volume rate, int_wall u.n (cm^3/s, outward; 0 if rigid).
+    double wall_flow = 0.;
     double wall_time = 0.;
     bool   converged = false;
     /// Why the step failed (empty if it converged).
@@ -124,8 +129,11 @@ namespace kessel::threed
    * step (the algebraic constraint holds at the step end, as the pressure
    * that enforces it). Newton with the tangent linearised exactly except
    * that tau_M, tau_C are frozen; outlet pressures P_k(Q_k) are implicit
-   * through rank-one terms (SystemOperator). Walls are no-slip, the inlet
-   * carries an InflowProfile, other caps an OutletModel.
+   * through rank-one terms (SystemOperator). Walls are no-slip or a
+   * membrane of the coupled momentum method (WallParameters: its velocity
+   * is the fluid's, its displacement d_{n+1} = d_n + dt ((1 - gamma) u_n +
+   * gamma u_{n+1}) a state of the step, its terms in the same Newton
+   * solve), the inlet carries an InflowProfile, other caps an OutletModel.
    */
   class NavierStokes
   {
@@ -236,6 +244,19 @@ namespace kessel::threed
     std::vector<double>
     cap_pressures() const;
 
+    /// The wall's volume rate int_wall u.n (cm^3/s, outward) and the
+    /// volume its displacement d has added, int_wall d.n (cm^3), of the
+    /// current solution (0 with rigid walls). Collective.
+    double
+    wall_flow() const;
+    double
+    wall_volume_change() const;
+
+    /// The wall displacement (cm) at @p points on the wall (collective, as
+    /// evaluate(); 0 with rigid walls and off the wall).
+    std::vector<dealii::Tensor<1, 3>>
+    wall_displacement(const std::vector<dealii::Point<3>> &points) const;
+
     /// Velocity (cm/s, components 0-2) and pressure (dyn/cm^2, component
     /// 3) of the current solution at @p points (collective: every rank
     /// gets the values at its own points; points outside the mesh give 0,
@@ -259,6 +280,9 @@ namespace kessel::threed
       unsigned int                                output_count   = 0;
       std::vector<std::pair<double, std::string>> pvd_records;
       std::vector<double>                         values;
+      /// With `Wall model = cmm`: the wall displacement per vertex of the
+      /// serial mesh (4 values, the last 0; cm), else empty.
+      std::vector<double> wall_displacement;
       /// With `Rebuild preconditioner = when slower`: the system the kept
       /// preconditioner was built from (old solution, old rate and iterate:
       /// 12 values per vertex; empty if none), its step length (s) and
@@ -278,6 +302,8 @@ namespace kessel::threed
         if (version > 0)
           archive &preconditioner_origin &origin_dt &origin_scale &age_steps
             &age_built_rate &age_last_rate &age_rebuild;
+        if (version > 1)
+          archive &wall_displacement;
       }
     };
 
@@ -327,6 +353,19 @@ namespace kessel::threed
     add_cap_tractions();
     std::pair<double, double>
     commit_caps();
+    /// The membrane wall (wall_coupling.cc): its dofs, flux weights and
+    /// displacement (in setup()); its terms added to the residual and
+    /// tangent (in assemble()); its displacement at n+alpha_f of the
+    /// current iterate (in compute_levels()); and the step's end committed,
+    /// with the wall's volume rate (cm^3/s) returned.
+    void
+    setup_wall();
+    void
+    assemble_wall(bool with_matrix);
+    void
+    compute_wall_level(double dt);
+    double
+    commit_wall(double dt);
     /// The generalised-alpha levels of the current iterate (u_t at n+1 in
     /// @p rate_new, the ghosted states the assembly reads).
     void
@@ -357,7 +396,8 @@ namespace kessel::threed
   };
 } // namespace kessel::threed
 
-// Checkpoints of version 0 (before the preconditioner's origin) still read.
-BOOST_CLASS_VERSION(kessel::threed::NavierStokes::State, 1)
+// Version 1 added the preconditioner's origin, version 2 the wall
+// displacement; older checkpoints still read.
+BOOST_CLASS_VERSION(kessel::threed::NavierStokes::State, 2)
 
 #endif

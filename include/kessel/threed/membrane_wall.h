@@ -1,0 +1,64 @@
+#ifndef KESSEL_THREED_MEMBRANE_WALL_H
+#define KESSEL_THREED_MEMBRANE_WALL_H
+
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <kessel/threed/cell_kernel.h>
+
+namespace kessel::threed
+{
+  /**
+   * The vessel wall of the 3D model (CGS): rigid (no slip), or a thin
+   * linear-elastic membrane of the coupled momentum method (Figueroa et al.
+   * 2006) whose velocity is the fluid velocity at the wall. The membrane
+   * moves by small displacements on the fixed fluid mesh; its inertia,
+   * stiffness and an optional tissue support enter the momentum equation
+   * as a boundary integral over the wall faces.
+   */
+  struct WallParameters
+  {
+    /// false: rigid walls (no slip); true: the coupled momentum method.
+    bool   cmm            = false;
+    double youngs_modulus = 7e6; ///< E (dyn/cm^2)
+    double thickness      = 0.1; ///< h (cm)
+    double poisson_ratio  = 0.5; ///< nu (dimensionless)
+    double density        = 1.0; ///< rho_s (g/cm^3)
+    double tissue_support = 0.;  ///< k_s (dyn/cm^3): traction -k_s d
+
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+    void
+    parse_parameters(dealii::ParameterHandler &prm);
+  };
+
+  /**
+   * The membrane's terms on one wall face of a cell: subtracts from
+   * @p cell_rhs the residual
+   *   rho_s h (w, u_t) + h (eps(w), D eps(d)) + k_s (w, d)
+   * (u_t at n+alpha_m in @p rate, the wall displacement d at n+alpha_f in
+   * @p displacement, both at the cell's dofs) and, given @p cell_matrix,
+   * adds its tangent with d(u_t)/du_{n+1} = @p cm and d(d)/du_{n+1} =
+   * @p cd. eps holds the in-plane strains and the transverse shears of the
+   * face's own frame (e1, e2 in the face, e3 its normal):
+   * (d1,1, d2,2, d1,2 + d2,1, d3,1, d3,2); D is plane stress with the
+   * shear correction 5/6 on the transverse shears, as svMultiPhysics'
+   * CMM. On a faceted tube a radial displacement of the nodes has in-plane
+   * components in each face's frame: that is where the hoop strain d/r
+   * comes from.
+   */
+  void
+  add_membrane_terms(const dealii::FEFaceValues<3> &face_values,
+                     const DofTable                &dof,
+                     const dealii::Vector<double>  &displacement,
+                     const dealii::Vector<double>  &rate,
+                     const WallParameters          &wall,
+                     double                         cm,
+                     double                         cd,
+                     dealii::FullMatrix<double>    *cell_matrix,
+                     dealii::Vector<double>        &cell_rhs);
+} // namespace kessel::threed
+
+#endif

@@ -1,0 +1,166 @@
+// The vessel wall of the coupled momentum method: a thin linear-elastic
+// membrane on the wall faces, moving with the fluid at the wall.
+#include <kessel/threed/membrane_wall.h>
+
+#include <array>
+#include <cmath>
+
+namespace kessel::threed
+{
+  void
+  WallParameters::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Wall");
+    prm.declare_entry("Wall model",
+                      "rigid",
+                      dealii::Patterns::Selection("rigid|cmm"),
+                      "rigid: no slip on the wall faces. cmm: the coupled "
+                      "momentum method (Figueroa et al. 2006), a thin "
+                      "linear-elastic membrane whose velocity is the fluid "
+                      "velocity at the wall (small displacements on the fixed "
+                      "fluid mesh; the inlet's rim is held). The cap flows "
+                      "then differ from the inflow by the wall's volume rate.");
+    prm.declare_entry("Young's modulus",
+                      "7e6",
+                      dealii::Patterns::Double(0.),
+                      "E of the wall (dyn/cm^2; cmm only).");
+    prm.declare_entry("Thickness",
+                      "0.1",
+                      dealii::Patterns::Double(0.),
+                      "h of the wall (cm; cmm only).");
+    prm.declare_entry("Poisson ratio",
+                      "0.5",
+                      dealii::Patterns::Double(0., 0.5),
+                      "nu of the wall (dimensionless; cmm only).");
+    prm.declare_entry("Density",
+                      "1.0",
+                      dealii::Patterns::Double(0.),
+                      "rho_s of the wall (g/cm^3; cmm only).");
+    prm.declare_entry("Tissue support",
+                      "0",
+                      dealii::Patterns::Double(0.),
+                      "k_s of the surrounding tissue, a traction -k_s d on "
+                      "the wall per unit displacement (dyn/cm^3; cmm only).");
+    prm.leave_subsection();
+  }
+
+
+
+  void
+  WallParameters::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    prm.enter_subsection("Wall");
+    cmm            = prm.get("Wall model") == "cmm";
+    youngs_modulus = prm.get_double("Young's modulus");
+    thickness      = prm.get_double("Thickness");
+    poisson_ratio  = prm.get_double("Poisson ratio");
+    density        = prm.get_double("Density");
+    tissue_support = prm.get_double("Tissue support");
+    prm.leave_subsection();
+    AssertThrow(!cmm || (youngs_modulus > 0. && thickness > 0.),
+                dealii::ExcMessage("Wall model = cmm needs a positive "
+                                   "Young's modulus and Thickness."));
+  }
+
+
+
+  void
+  add_membrane_terms(const dealii::FEFaceValues<3> &face_values,
+                     const DofTable                &dof,
+                     const dealii::Vector<double>  &displacement,
+                     const dealii::Vector<double>  &rate,
+                     const WallParameters          &wall,
+                     const double                   cm,
+                     const double                   cd,
+                     dealii::FullMatrix<double>    *matrix,
+                     dealii::Vector<double>        &cell_rhs)
+  {
+    const unsigned int nv = dof.size();
+    AssertThrow(nv <= 8, dealii::ExcMessage("At most 8 nodes per cell."));
+    const double h = wall.thickness, nu = wall.poisson_ratio;
+    // Plane stress, and the shear correction of the transverse shears.
+    const double lambda = wall.youngs_modulus / (1. - nu * nu);
+    const double mu     = 0.5 * wall.youngs_modulus / (1. + nu);
+    const std::array<std::array<double, 5>, 5> D = {
+      {{{lambda, lambda * nu, 0., 0., 0.}},
+       {{lambda * nu, lambda, 0., 0., 0.}},
+       {{0., 0., mu, 0., 0.}},
+       {{0., 0., 0., 5. / 6. * mu, 0.}},
+       {{0., 0., 0., 0., 5. / 6. * mu}}}};
+    const double mass = wall.density * h * cm + wall.tissue_support * cd;
+
+    // B[a][c]: the strains of a unit displacement of node a in direction c.
+    std::array<std::array<std::array<double, 5>, 3>, 8> B;
+    std::array<double, 8>                               phi;
+    for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+      {
+        const dealii::Tensor<1, 3> n = face_values.normal_vector(q);
+        // Any orthonormal pair in the face: the material is isotropic in
+        // its plane.
+        dealii::Tensor<1, 3> e1;
+        e1[std::abs(n[0]) < 0.9 ? 0 : 1] = 1.;
+        e1 -= (e1 * n) * n;
+        e1 /= e1.norm();
+        const dealii::Tensor<1, 3> e2  = dealii::cross_product_3d(n, e1);
+        const double               JxW = face_values.JxW(q);
+        std::array<double, 5>      strain{};
+        dealii::Tensor<1, 3>       d, u_t;
+        for (unsigned int a = 0; a < nv; ++a)
+          {
+            phi[a]          = face_values.shape_value(dof[a][0], q);
+            const auto   g  = face_values.shape_grad(dof[a][0], q);
+            const double g1 = e1 * g, g2 = e2 * g;
+            for (unsigned int c = 0; c < 3; ++c)
+              {
+                auto &b            = B[a][c];
+                b                  = {{e1[c] * g1,
+                                       e2[c] * g2,
+                                       e1[c] * g2 + e2[c] * g1,
+                                       n[c] * g1,
+                                       n[c] * g2}};
+                const double value = displacement(dof[a][c]);
+                for (unsigned int s = 0; s < 5; ++s)
+                  strain[s] += b[s] * value;
+                d[c] += phi[a] * value;
+                u_t[c] += phi[a] * rate(dof[a][c]);
+              }
+          }
+        std::array<double, 5> stress{};
+        for (unsigned int s = 0; s < 5; ++s)
+          for (unsigned int t = 0; t < 5; ++t)
+            stress[s] += h * D[s][t] * strain[t];
+        const dealii::Tensor<1, 3> force =
+          wall.density * h * u_t + wall.tissue_support * d;
+        for (unsigned int a = 0; a < nv; ++a)
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              double r = phi[a] * force[c];
+              for (unsigned int s = 0; s < 5; ++s)
+                r += B[a][c][s] * stress[s];
+              cell_rhs(dof[a][c]) -= r * JxW;
+            }
+        if (matrix == nullptr)
+          continue;
+        for (unsigned int a = 0; a < nv; ++a)
+          for (unsigned int c = 0; c < 3; ++c)
+            {
+              std::array<double, 5> DB{};
+              for (unsigned int s = 0; s < 5; ++s)
+                for (unsigned int t = 0; t < 5; ++t)
+                  DB[s] += D[s][t] * B[a][c][t];
+              for (unsigned int b = 0; b < nv; ++b)
+                {
+                  for (unsigned int e = 0; e < 3; ++e)
+                    {
+                      double k = 0.;
+                      for (unsigned int s = 0; s < 5; ++s)
+                        k += DB[s] * B[b][e][s];
+                      (*matrix)(dof[a][c], dof[b][e]) += h * cd * k * JxW;
+                    }
+                  (*matrix)(dof[a][c], dof[b][c]) +=
+                    mass * phi[a] * phi[b] * JxW;
+                }
+            }
+      }
+  }
+} // namespace kessel::threed

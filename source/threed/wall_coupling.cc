@@ -1,0 +1,221 @@
+// The membrane wall of the coupled momentum method in the 3D solver: its
+// dofs and flux weights, its terms in the Newton system, its displacement
+// as a state of the generalised-alpha step.
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+
+#include <kessel/threed/membrane_wall.h>
+#include <kessel/threed/navier_stokes.h>
+
+#include "navier_stokes_data.h"
+
+#include <set>
+
+namespace kessel::threed
+{
+  namespace
+  {
+    struct Levels
+    {
+      double alpha_m, alpha_f, gamma;
+    };
+
+    Levels
+    levels(const FlowParameters &p)
+    {
+      const double alpha_m =
+        (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
+      const double alpha_f = 1. / (1. + p.rho_infinity);
+      return {alpha_m, alpha_f, 0.5 + alpha_m - alpha_f};
+    }
+  } // namespace
+
+
+
+  void
+  NavierStokes::setup_wall()
+  {
+    d->wall_dofs.clear();
+    for (BlockVector *v : {&d->wall_mask, &d->wall_weights, &d->displacement})
+      v->reinit(d->owned, d->comm);
+    d->displacement_level.reinit(d->owned, d->relevant, d->comm);
+    if (!d->parameters.wall.cmm)
+      return;
+    const dealii::FEValuesExtractors::Vector   velocities(0);
+    const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
+                                                     d->wall_ids.end());
+    AssertThrow(!walls.empty(),
+                dealii::ExcMessage("Wall model = cmm, but the mesh has no "
+                                   "wall faces."));
+    d->wall_dofs =
+      dealii::DoFTools::extract_boundary_dofs(d->dof,
+                                              d->fe->component_mask(velocities),
+                                              walls);
+    for (const auto i : d->owned[0])
+      if (d->wall_dofs.is_element(i))
+        d->wall_mask(i) = 1.;
+    d->wall_mask.compress(dealii::VectorOperation::insert);
+
+    // int_wall N n: Q_wall = weights . u.
+    dealii::FEFaceValues<3>                      face_values(*d->mapping,
+                                        *d->fe,
+                                        *d->face_quadrature,
+                                        dealii::update_values |
+                                          dealii::update_normal_vectors |
+                                          dealii::update_JxW_values);
+    const unsigned int                           n = d->fe->n_dofs_per_cell();
+    std::vector<dealii::types::global_dof_index> dofs(n);
+    dealii::Vector<double>                       local(n);
+    for (const auto &cell : d->dof.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->at_boundary())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              walls.count(cell->face(f)->boundary_id()))
+            {
+              face_values.reinit(cell, f);
+              local = 0.;
+              for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+                for (unsigned int i = 0; i < n; ++i)
+                  {
+                    const unsigned int c =
+                      d->fe->system_to_component_index(i).first;
+                    if (c < 3)
+                      local(i) += face_values.shape_value(i, q) *
+                                  face_values.normal_vector(q)[c] *
+                                  face_values.JxW(q);
+                  }
+              cell->get_dof_indices(dofs);
+              d->wall_weights.add(dofs, local);
+            }
+    d->wall_weights.compress(dealii::VectorOperation::add);
+  }
+
+
+
+  void
+  NavierStokes::compute_wall_level(const double dt)
+  {
+    if (!d->parameters.wall.cmm)
+      return;
+    const auto  l = levels(d->parameters);
+    BlockVector level(d->old_solution);
+    level.sadd(1. - l.gamma, l.gamma, d->solution);
+    level.sadd(l.alpha_f * dt, 1., d->displacement);
+    d->displacement_level = level;
+  }
+
+
+
+  double
+  NavierStokes::commit_wall(const double dt)
+  {
+    if (!d->parameters.wall.cmm)
+      return 0.;
+    const auto  l = levels(d->parameters);
+    BlockVector level(d->old_solution);
+    level.sadd(1. - l.gamma, l.gamma, d->solution);
+    level.sadd(dt, 1., d->displacement);
+    level.scale(d->wall_mask);
+    d->displacement = level;
+    return d->wall_weights.block(0) * d->solution.block(0);
+  }
+
+
+
+  void
+  NavierStokes::assemble_wall(const bool with_matrix)
+  {
+    const auto  &p  = d->parameters;
+    const auto   l  = levels(p);
+    const double dt = p.time_step;
+    const double cm = l.alpha_m / (l.gamma * dt);
+    const double cd = l.alpha_f * l.gamma * dt; // d(d_{n+af})/du_{n+1}
+    const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
+                                                     d->wall_ids.end());
+    const unsigned int                         n = d->fe->n_dofs_per_cell();
+    DofTable                                   dof(n / 4);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const auto [c, a] = d->fe->system_to_component_index(i);
+        dof[a][c]         = i;
+      }
+    dealii::FEFaceValues<3>    face_values(*d->mapping,
+                                        *d->fe,
+                                        *d->face_quadrature,
+                                        dealii::update_values |
+                                          dealii::update_gradients |
+                                          dealii::update_normal_vectors |
+                                          dealii::update_JxW_values);
+    dealii::FullMatrix<double> cell_matrix(n, n);
+    dealii::Vector<double>     cell_rhs(n), displacement(n), rate(n);
+    std::vector<dealii::types::global_dof_index> dofs(n);
+    for (const auto &cell : d->dof.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->at_boundary())
+        {
+          bool any = false;
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                walls.count(cell->face(f)->boundary_id()))
+              {
+                if (!any)
+                  {
+                    cell_matrix = 0.;
+                    cell_rhs    = 0.;
+                    cell->get_dof_values(d->displacement_level, displacement);
+                    cell->get_dof_values(d->rate, rate);
+                    any = true;
+                  }
+                face_values.reinit(cell, f);
+                add_membrane_terms(face_values,
+                                   dof,
+                                   displacement,
+                                   rate,
+                                   p.wall,
+                                   cm,
+                                   cd,
+                                   with_matrix ? &cell_matrix : nullptr,
+                                   cell_rhs);
+              }
+          if (!any)
+            continue;
+          cell->get_dof_indices(dofs);
+          if (with_matrix)
+            d->zero_constraints.distribute_local_to_global(
+              cell_matrix, cell_rhs, dofs, d->jacobian, d->rhs);
+          else
+            d->zero_constraints.distribute_local_to_global(cell_rhs,
+                                                           dofs,
+                                                           d->rhs);
+        }
+  }
+
+
+
+  double
+  NavierStokes::wall_flow() const
+  {
+    return d->wall_weights.block(0) * d->old_solution.block(0);
+  }
+
+
+
+  double
+  NavierStokes::wall_volume_change() const
+  {
+    return d->wall_weights.block(0) * d->displacement.block(0);
+  }
+
+
+
+  std::vector<dealii::Tensor<1, 3>>
+  NavierStokes::wall_displacement(
+    const std::vector<dealii::Point<3>> &points) const
+  {
+    const auto values = d->evaluate(d->displacement, points);
+    std::vector<dealii::Tensor<1, 3>> result(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i)
+      for (unsigned int c = 0; c < 3; ++c)
+        result[i][c] = values[i][c];
+    return result;
+  }
+} // namespace kessel::threed

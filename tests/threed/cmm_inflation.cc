@@ -1,0 +1,125 @@
+// A membrane wall (coupled momentum method) under steady flow: the built-in
+// cylinder (R = 0.5 cm, L = 4 cm) with a resistance outlet, stepped to its
+// steady state. A thin tube with free axial stress inflates by Laplace's
+// law, d_r = p R^2 / (E h) (independent of nu), and shortens by the axial
+// strain -nu p R / (E h): the displacements of the wall nodes in the middle
+// half (away from the held inlet rim) against the local pressure on the
+// axis. The faceted tube (16 sides) holds the tension p R cos(pi/16): the
+// mean matches that law; single nodes scatter by the irregular triangles
+// (2.6 % at 16 and at 32 sides; the mean converges). While the wall fills, the
+// caps' flows do not balance; with the wall's volume rate they do (continuity
+// holds on the whole boundary). Run on 1 and 2 ranks (same output).
+
+#include <kessel/network/surface.h>
+
+#include "threed_test.h"
+
+#include <set>
+
+int
+main(int argc, char **argv)
+{
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+  const double       R = 0.5, L = 4., E = 1e6, h = 0.05, nu = 0.3;
+  std::ostringstream prm;
+  prm << "set Model = navier-stokes\n"
+      << "subsection Built-in model\n set Radius = " << R
+      << "\n set Length = " << L << "\nend\n"
+      << "subsection Meshing\n set Edge size = 0.25\n"
+      << " set Elements per circle = 16\nend\n"
+      << "subsection Navier-Stokes\n set Time step = 0.02\n"
+      << " set rho_infinity = 0\n"
+      << " set Outlet conditions = outlet: RESISTANCE 1000\n"
+      << " subsection Mesh\n  set Source = cylinder\n end\n"
+      << " subsection Inflow\n  set Steady flow = 1\n end\n"
+      << " subsection Wall\n  set Wall model = cmm\n"
+      << "  set Young's modulus = " << E << "\n  set Thickness = " << h
+      << "\n  set Poisson ratio = " << nu << "\n end\n"
+      << " subsection Nonlinear solver\n  set Tangent = every iteration\n"
+         "  set Relative residual tolerance = 1e-8\n"
+         "  set Absolute residual tolerance = 1e-12\n"
+         "  set Increment tolerance = 1e-8\n end\n"
+      << " subsection Linear solver\n  set Tolerance = 1e-9\n end\nend\n";
+  const auto    run = parse_run(prm.str());
+  std::ofstream sink;
+  auto          simulation = run.make_simulation(MPI_COMM_WORLD, sink);
+  auto         &solver     = *simulation->solver;
+
+  // The wall fills with the time constant R_out C_wall = 1000 * 2 pi R^3 L
+  // / (E h) = 0.063 s; 40 steps of 0.02 s are 13 of them.
+  double cap_imbalance = 0., balance = 0., first_wall_flow = 0.;
+  for (unsigned int step = 0; step < 40; ++step)
+    {
+      const auto report = solver.advance();
+      AssertThrow(report.converged, dealii::ExcMessage("no convergence"));
+      if (step == 0)
+        first_wall_flow = report.wall_flow;
+      cap_imbalance =
+        std::max(cap_imbalance,
+                 std::abs(report.mass_balance - report.wall_flow));
+      balance = std::max(balance, report.relative_mass_balance);
+    }
+
+  // Wall nodes (not on a cap) in the middle half.
+  const auto            &mesh = simulation->mesh.serial;
+  std::set<unsigned int> wall, caps;
+  for (unsigned int f = 0; f < mesh.n_boundary_faces(); ++f)
+    {
+      const bool is_wall = mesh.faces.at(mesh.boundary_face_id[f]).type ==
+                           kessel::network::FaceType::wall;
+      for (unsigned int v = 0; v < mesh.vertices_per_face; ++v)
+        (is_wall ? wall : caps)
+          .insert(mesh.boundary_faces[f * mesh.vertices_per_face + v]);
+    }
+  std::vector<dealii::Point<3>> nodes, axis;
+  for (const unsigned int v : wall)
+    if (!caps.count(v) && mesh.points[v][2] > 0.25 * L &&
+        mesh.points[v][2] < 0.75 * L)
+      {
+        nodes.push_back(mesh.points[v]);
+        axis.emplace_back(0., 0., mesh.points[v][2]);
+      }
+  const auto d = solver.wall_displacement(nodes);
+  const auto p = solver.evaluate(axis);
+  // The faceted tube of N = 16 sides holds the tension p R cos(pi/N) (the
+  // pressure on the chords): its own Laplace law.
+  const double polygon = std::cos(M_PI / 16.);
+  double       largest = 0., mean = 0.;
+  // Axial strain: d_z = -nu p R / (E h) z + const, a least-squares line.
+  double sz = 0., szz = 0., sd = 0., szd = 0., strain = 0.;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      dealii::Tensor<1, 3> radial({nodes[i][0], nodes[i][1], 0.});
+      radial /= radial.norm();
+      const double laplace = p[i][3] * R * R / (E * h);
+      mean += (d[i] * radial - polygon * laplace) / laplace / nodes.size();
+      largest        = std::max(largest,
+                         std::abs(d[i] * radial - polygon * laplace) / laplace);
+      const double z = nodes[i][2];
+      sz += z;
+      szz += z * z;
+      sd += d[i][2];
+      szd += z * d[i][2];
+      strain += -nu * p[i][3] * R / (E * h) / nodes.size();
+    }
+  const double n     = nodes.size();
+  const double slope = (n * szd - sz * sd) / (n * szz - sz * sz);
+  auto        &out   = root_out();
+  out << std::fixed << std::setprecision(1) << nodes.size()
+      << " wall nodes in the middle half; radial displacement against the "
+         "16-gon's p R^2 cos(pi/16) / (E h) (Laplace's law "
+      << 100. * (polygon - 1.) << " %): mean error " << 100. * mean
+      << " %, within 0.5 %: " << (std::abs(mean) < 0.005 ? "yes" : "NO")
+      << "; largest " << 100. * largest
+      << " %, within 3 %: " << (largest < 0.03 ? "yes" : "NO") << '\n'
+      << "axial strain against -nu p R / (E h): error within 5 %: "
+      << (std::abs(slope - strain) < 0.05 * std::abs(strain) ? "yes" : "NO")
+      << '\n'
+      << std::setprecision(2)
+      << "wall volume rate at step 1 over the inflow: " << first_wall_flow
+      << " (the caps alone do not balance)\n"
+      << "caps alone, largest imbalance above 1e-3 cm^3/s: "
+      << (cap_imbalance > 1e-3 ? "yes" : "NO")
+      << "; caps and wall, largest relative imbalance below 1e-6: "
+      << (balance < 1e-6 ? "yes" : "NO") << '\n';
+}
