@@ -201,7 +201,9 @@ namespace kessel::apps
       "in systole that the 3D model does not, its outlet "
       "flows lag, and its capacitors end the cycle charged "
       "differently (on the demo: 1.6 % asymptotic error "
-      "after cycle 1 with 1, 0.7 % with 10).");
+      "after cycle 1 with 1, 0.7 % with 10). Not applied with "
+      "Navier-Stokes/Wall/Wall model = cmm: the 1D model then takes the 3D "
+      "membrane's own law, P = sqrt(pi) E h / S0 (sqrt(S) - sqrt(S0)).");
     prm.declare_entry("1D maximum cycles",
                       "60",
                       dealii::Patterns::Integer(1),
@@ -261,8 +263,15 @@ namespace kessel::apps
     options.network.outlets                    = outlet_conditions;
     options.network.density                    = flow.density;
     options.network.viscosity                  = flow.viscosity;
-    options.network.k1 *= oned_stiffness;
-    options.network.k3 *= oned_stiffness;
+    // A membrane 3D wall: the 1D model takes its law and needs no factor.
+    if (flow.wall.cmm)
+      options.network.membrane_eh =
+        flow.wall.youngs_modulus * flow.wall.thickness;
+    else
+      {
+        options.network.k1 *= oned_stiffness;
+        options.network.k3 *= oned_stiffness;
+      }
     options.tolerance          = oned_tolerance;
     options.maximum_cycles     = oned_maximum_cycles;
     options.output_directory   = output_directory + "/initial";

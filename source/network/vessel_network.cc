@@ -237,11 +237,16 @@ namespace kessel::network
                 const double ds =
                   branch.arc_length[k + 1] - branch.arc_length[k];
                 auto f = [&](const std::size_t j, const int which) {
-                  const double A  = branch.area[j];
-                  const double r  = std::sqrt(A / M_PI);
-                  const double eh = p.k1 * std::exp(p.k2 * r) + p.k3;
+                  const double A = branch.area[j];
+                  const double r = std::sqrt(A / M_PI);
+                  // dA/dp: 3 A / (2 Eh/r0) of Olufsen's law (its 4/3),
+                  // 2 A r / (E h) of the membrane.
+                  const double compliance =
+                    p.membrane_eh > 0. ?
+                      2. * A * r / p.membrane_eh :
+                      3. * A / (2. * (p.k1 * std::exp(p.k2 * r) + p.k3));
                   return which == 0 ? 8. * mu / (M_PI * r * r * r * r) :
-                         which == 1 ? 3. * A / (2. * eh) :
+                         which == 1 ? compliance :
                                       p.density / A;
                 };
                 s.resistance += 0.5 * ds * (f(k, 0) + f(k + 1, 0));
@@ -336,7 +341,12 @@ namespace kessel::network
     material.k1                 = p.k1;
     material.k2                 = p.k2;
     material.k3                 = p.k3;
-    m.materials["MAT1"]         = material;
+    if (p.membrane_eh > 0.)
+      {
+        material.law       = oned::Material::Law::membrane;
+        material.stiffness = p.membrane_eh;
+      }
+    m.materials["MAT1"] = material;
     for (unsigned int s = 0; s < segments.size(); ++s)
       {
         const VesselSegment &v = segments[s];

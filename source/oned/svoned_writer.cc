@@ -53,9 +53,10 @@ namespace kessel::oned
       }
     for (const auto &[name, m] : model.materials)
       {
-        AssertThrow(m.law != Material::Law::tube_law,
-                    dealii::ExcMessage("svOneDSolver has no tube law: "
-                                       "material '" +
+        AssertThrow(m.law != Material::Law::tube_law &&
+                      m.law != Material::Law::membrane,
+                    dealii::ExcMessage("svOneDSolver has no tube law (nor "
+                                       "the membrane's): material '" +
                                        name + "' cannot be written."));
         out << "MATERIAL " << name << ' '
             << (m.law == Material::Law::olufsen ? "OLUFSEN " : "LINEAR ")

@@ -11,15 +11,16 @@ namespace kessel::threed
   WallParameters::declare_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Wall");
-    prm.declare_entry("Wall model",
-                      "rigid",
-                      dealii::Patterns::Selection("rigid|cmm"),
-                      "rigid: no slip on the wall faces. cmm: the coupled "
-                      "momentum method (Figueroa et al. 2006), a thin "
-                      "linear-elastic membrane whose velocity is the fluid "
-                      "velocity at the wall (small displacements on the fixed "
-                      "fluid mesh; the inlet's rim is held). The cap flows "
-                      "then differ from the inflow by the wall's volume rate.");
+    prm.declare_entry(
+      "Wall model",
+      "rigid",
+      dealii::Patterns::Selection("rigid|cmm"),
+      "rigid: no slip on the wall faces. cmm: the coupled "
+      "momentum method (Figueroa et al. 2006), a thin "
+      "linear-elastic membrane whose velocity is the fluid "
+      "velocity at the wall (small displacements on the fixed "
+      "fluid mesh; the wall's rims on the caps are held). The cap flows "
+      "then differ from the inflow by the wall's volume rate.");
     prm.declare_entry("Young's modulus",
                       "7e6",
                       dealii::Patterns::Double(0.),

@@ -167,8 +167,10 @@ namespace kessel::threed
       d->fe->component_mask(velocities);
     d->zero_constraints.clear();
     d->zero_constraints.reinit(relevant);
-    // No slip on rigid walls; a membrane wall moves (only the inlet's rim,
-    // an inlet dof, is held).
+    // No slip on rigid walls; a membrane wall moves but for its rims on
+    // the caps (wall_coupling.cc).
+    if (d->parameters.wall.cmm)
+      hold_wall_rims();
     for (const unsigned int id : d->wall_ids)
       if (!d->parameters.wall.cmm)
         dealii::VectorTools::interpolate_boundary_values(

@@ -33,24 +33,43 @@ namespace kessel::threed
 
 
   void
-  NavierStokes::setup_wall()
+  NavierStokes::hold_wall_rims()
   {
-    d->wall_dofs.clear();
-    for (BlockVector *v : {&d->wall_mask, &d->wall_weights, &d->displacement})
-      v->reinit(d->owned, d->comm);
-    d->displacement_level.reinit(d->owned, d->relevant, d->comm);
-    if (!d->parameters.wall.cmm)
-      return;
-    const dealii::FEValuesExtractors::Vector   velocities(0);
+    const dealii::FEValuesExtractors::Vector velocities(0);
+    const auto mask = d->fe->component_mask(velocities);
     const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
                                                      d->wall_ids.end());
     AssertThrow(!walls.empty(),
                 dealii::ExcMessage("Wall model = cmm, but the mesh has no "
                                    "wall faces."));
-    d->wall_dofs =
-      dealii::DoFTools::extract_boundary_dofs(d->dof,
-                                              d->fe->component_mask(velocities),
-                                              walls);
+    std::set<dealii::types::boundary_id> caps;
+    for (const auto &cap : d->caps)
+      caps.insert(cap.id);
+    d->wall_dofs = dealii::DoFTools::extract_boundary_dofs(d->dof, mask, walls);
+    // The membrane's edges on the caps are clamped (its ring nodes, as
+    // usual for the coupled momentum method): a free edge would be pulled
+    // along the axis by the cap's traction, and the cut through the vessel
+    // is not a physical end.
+    const auto rims =
+      d->wall_dofs &
+      dealii::DoFTools::extract_boundary_dofs(d->dof, mask, caps);
+    for (const auto i : rims)
+      if (!d->zero_constraints.is_constrained(i))
+        d->zero_constraints.add_line(i);
+  }
+
+
+
+  void
+  NavierStokes::setup_wall()
+  {
+    for (BlockVector *v : {&d->wall_mask, &d->wall_weights, &d->displacement})
+      v->reinit(d->owned, d->comm);
+    d->displacement_level.reinit(d->owned, d->relevant, d->comm);
+    if (!d->parameters.wall.cmm)
+      return;
+    const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
+                                                     d->wall_ids.end());
     for (const auto i : d->owned[0])
       if (d->wall_dofs.is_element(i))
         d->wall_mask(i) = 1.;

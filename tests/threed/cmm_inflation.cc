@@ -1,20 +1,19 @@
 // A membrane wall (coupled momentum method) under steady flow: the built-in
 // cylinder (R = 0.5 cm, L = 4 cm) with a resistance outlet, stepped to its
-// steady state. A thin tube with free axial stress inflates by Laplace's
-// law, d_r = p R^2 / (E h) (independent of nu), and shortens by the axial
-// strain -nu p R / (E h): the displacements of the wall nodes in the middle
-// half (away from the held inlet rim) against the local pressure on the
-// axis. The faceted tube (16 sides) holds the tension p R cos(pi/16): the
-// mean matches that law; single nodes scatter by the irregular triangles
-// (2.6 % at 16 and at 32 sides; the mean converges). While the wall fills, the
-// caps' flows do not balance; with the wall's volume rate they do (continuity
-// holds on the whole boundary). Run on 1 and 2 ranks (same output).
-
-#include <kessel/network/surface.h>
+// steady state. Its rims on both caps are clamped. The faceted tube (16
+// sides) holds the hoop stress p R cos(pi/16) / h (the pressure on the
+// chords); whatever axial stress the clamped rims set, Hooke's law of the
+// membrane gives the hoop strain d_r / R = (1 - nu^2) sigma_theta / E - nu
+// eps_z with the axial strain eps_z, which lies between 0 (a tethered tube)
+// and -nu sigma_theta / E (free ends). The wall nodes of the middle half
+// against that law of the local pressure on the axis; single nodes
+// scatter by the irregular triangles (2.6 % at 16 and at 32 sides; the
+// mean converges). While the wall fills, the caps' flows do not balance;
+// with the wall's volume rate they do (continuity holds on the whole
+// boundary). Run on 1 and 2 ranks (same output).
 
 #include "threed_test.h"
 
-#include <set>
 
 int
 main(int argc, char **argv)
@@ -61,60 +60,53 @@ main(int argc, char **argv)
     }
 
   // Wall nodes (not on a cap) in the middle half.
-  const auto            &mesh = simulation->mesh.serial;
-  std::set<unsigned int> wall, caps;
-  for (unsigned int f = 0; f < mesh.n_boundary_faces(); ++f)
-    {
-      const bool is_wall = mesh.faces.at(mesh.boundary_face_id[f]).type ==
-                           kessel::network::FaceType::wall;
-      for (unsigned int v = 0; v < mesh.vertices_per_face; ++v)
-        (is_wall ? wall : caps)
-          .insert(mesh.boundary_faces[f * mesh.vertices_per_face + v]);
-    }
-  std::vector<dealii::Point<3>> nodes, axis;
-  for (const unsigned int v : wall)
-    if (!caps.count(v) && mesh.points[v][2] > 0.25 * L &&
-        mesh.points[v][2] < 0.75 * L)
-      {
-        nodes.push_back(mesh.points[v]);
-        axis.emplace_back(0., 0., mesh.points[v][2]);
-      }
+  const auto nodes = wall_nodes(simulation->mesh.serial, 0.25 * L, 0.75 * L);
+  std::vector<dealii::Point<3>> axis;
+  for (const auto &x : nodes)
+    axis.emplace_back(0., 0., x[2]);
   const auto d = solver.wall_displacement(nodes);
   const auto p = solver.evaluate(axis);
-  // The faceted tube of N = 16 sides holds the tension p R cos(pi/N) (the
-  // pressure on the chords): its own Laplace law.
-  const double polygon = std::cos(M_PI / 16.);
-  double       largest = 0., mean = 0.;
-  // Axial strain: d_z = -nu p R / (E h) z + const, a least-squares line.
-  double sz = 0., szz = 0., sd = 0., szd = 0., strain = 0.;
+  // The axial strain by a least-squares line d_z(z).
+  double sz = 0., szz = 0., sd = 0., szd = 0.;
   for (std::size_t i = 0; i < nodes.size(); ++i)
     {
-      dealii::Tensor<1, 3> radial({nodes[i][0], nodes[i][1], 0.});
-      radial /= radial.norm();
-      const double laplace = p[i][3] * R * R / (E * h);
-      mean += (d[i] * radial - polygon * laplace) / laplace / nodes.size();
-      largest        = std::max(largest,
-                         std::abs(d[i] * radial - polygon * laplace) / laplace);
       const double z = nodes[i][2];
       sz += z;
       szz += z * z;
       sd += d[i][2];
       szd += z * d[i][2];
-      strain += -nu * p[i][3] * R / (E * h) / nodes.size();
     }
-  const double n     = nodes.size();
-  const double slope = (n * szd - sz * sd) / (n * szz - sz * sz);
-  auto        &out   = root_out();
+  const double n      = nodes.size();
+  const double strain = (n * szd - sz * sd) / (n * szz - sz * sz);
+  // Hooke's law of the membrane with the hoop stress of the 16-gon, p R
+  // cos(pi/16) / h, and the axial stress sigma_z, which the clamped rims
+  // set: eps_theta = (sigma_theta - nu sigma_z) / E, eps_z = (sigma_z - nu
+  // sigma_theta) / E, so eps_theta = (1 - nu^2) sigma_theta / E - nu
+  // eps_z, whatever sigma_z is.
+  const double polygon = std::cos(M_PI / 16.);
+  double       largest = 0., mean = 0., hoop = 0.;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      dealii::Tensor<1, 3> radial({nodes[i][0], nodes[i][1], 0.});
+      radial /= radial.norm();
+      const double laplace = p[i][3] * R * R / (E * h);
+      const double hooke = (1. - nu * nu) * polygon * laplace - nu * strain * R;
+      const double error = (d[i] * radial - hooke) / hooke;
+      mean += error / n;
+      largest = std::max(largest, std::abs(error));
+      hoop += laplace / R / n;
+    }
+  auto &out = root_out();
   out << std::fixed << std::setprecision(1) << nodes.size()
-      << " wall nodes in the middle half; radial displacement against the "
-         "16-gon's p R^2 cos(pi/16) / (E h) (Laplace's law "
-      << 100. * (polygon - 1.) << " %): mean error " << 100. * mean
+      << " wall nodes in the middle half; radial displacement against "
+         "Hooke's law of the 16-gon's hoop stress p R cos(pi/16) / h with "
+         "the measured axial strain: mean error "
+      << 100. * mean
       << " %, within 0.5 %: " << (std::abs(mean) < 0.005 ? "yes" : "NO")
       << "; largest " << 100. * largest
       << " %, within 3 %: " << (largest < 0.03 ? "yes" : "NO") << '\n'
-      << "axial strain against -nu p R / (E h): error within 5 %: "
-      << (std::abs(slope - strain) < 0.05 * std::abs(strain) ? "yes" : "NO")
-      << '\n'
+      << "axial strain between 0 (tethered) and -nu p R / (E h) (free): "
+      << (strain < 0. && -strain < nu * hoop ? "yes" : "NO") << '\n'
       << std::setprecision(2)
       << "wall volume rate at step 1 over the inflow: " << first_wall_flow
       << " (the caps alone do not balance)\n"

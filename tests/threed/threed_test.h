@@ -7,6 +7,7 @@
 
 #include <kessel/apps/run.h>
 #include <kessel/apps/threed_run.h>
+#include <kessel/network/surface.h>
 #include <kessel/threed/section_probe.h>
 
 #include <cmath>
@@ -14,6 +15,7 @@
 #include <functional>
 #include <iomanip>
 #include <iostream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -57,6 +59,44 @@ root_out()
   return dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0 ?
            std::cout :
            sink;
+}
+
+/// The vertices of @p mesh on wall faces and on no cap, with z in
+/// (@p z_min, @p z_max) (cm).
+inline std::vector<dealii::Point<3>>
+wall_nodes(const kessel::network::VolumeMesh &mesh,
+           const double                       z_min,
+           const double                       z_max)
+{
+  std::set<unsigned int> wall, caps;
+  for (unsigned int f = 0; f < mesh.n_boundary_faces(); ++f)
+    {
+      const bool is_wall = mesh.faces.at(mesh.boundary_face_id[f]).type ==
+                           kessel::network::FaceType::wall;
+      for (unsigned int v = 0; v < mesh.vertices_per_face; ++v)
+        (is_wall ? wall : caps)
+          .insert(mesh.boundary_faces[f * mesh.vertices_per_face + v]);
+    }
+  std::vector<dealii::Point<3>> nodes;
+  for (const unsigned int v : wall)
+    if (!caps.count(v) && mesh.points[v][2] > z_min &&
+        mesh.points[v][2] < z_max)
+      nodes.push_back(mesh.points[v]);
+  return nodes;
+}
+
+/// The mean radial (from the z axis) component of @p d at @p nodes.
+inline double
+mean_radial(const std::vector<dealii::Point<3>>     &nodes,
+            const std::vector<dealii::Tensor<1, 3>> &d)
+{
+  double mean = 0.;
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      dealii::Tensor<1, 3> radial({nodes[i][0], nodes[i][1], 0.});
+      mean += d[i] * radial / radial.norm() / nodes.size();
+    }
+  return mean;
 }
 
 /// A steady Poiseuille case in the built-in cylinder (R = 0.5, L = 4 in

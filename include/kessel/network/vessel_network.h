@@ -26,6 +26,11 @@ namespace kessel::network
     double density = 1.06, viscosity = 0.04;
     /// Olufsen wall law Eh/r0 = k1 exp(k2 r0) + k3 (dyn/cm^2, 1/cm).
     double k1 = 2e7, k2 = -22.5267, k3 = 8.65e5;
+    /// E h of a membrane wall (dyn/cm): when positive, the 1D and 0D
+    /// models take the membrane law of the 3D model's coupled momentum
+    /// method (oned::Material::Law::membrane) instead of Olufsen's. Set by
+    /// a 3D run with Wall model = cmm, not a parameter of its own.
+    double membrane_eh        = 0.;
     double reference_pressure = 0.;
     /// Inflow table (t [s], Q [cm^3/s]) and its sign convention.
     std::string      inflow_file;
@@ -52,7 +57,8 @@ namespace kessel::network
     double       length  = 0.;
     double       area_in = 0., area_out = 0.;
     /// Poiseuille resistance int 8 mu / (pi r^4) ds (dyn s/cm^5),
-    /// compliance int 3 A r / (2 Eh) ds (cm^5/dyn), inductance
+    /// compliance int 3 A r / (2 Eh) ds (Olufsen) or int 2 A r / (E h) ds
+    /// (membrane) (cm^5/dyn), inductance
     /// int rho / A ds (g/cm^4).
     double       resistance = 0., capacitance = 0., inductance = 0.;
     unsigned int inlet_node = 0, outlet_node = 0;

@@ -15,7 +15,11 @@ namespace kessel::oned
    * - linear (svOneDSolver LINEAR): P = Pref + (4/3) EHR (1 - sqrt(S0/S))
    *   with a constant EHR = Eh/r0 (dyn/cm^2);
    * - tube law (Boileau et al. 2015): P = Pref + beta (sqrt(S) - sqrt(S0)),
-   *   beta in dyn/cm^3.
+   *   beta in dyn/cm^3;
+   * - membrane: the tube law of a thin linear-elastic wall free to stretch
+   *   axially, as the 3D model's coupled momentum method (hoop stress p r /
+   *   h, strain dr/r0): beta = sqrt(pi) E h / S0 with a constant E h
+   *   (dyn/cm), so that c0 = sqrt(E h / (2 rho r0)) (Moens-Korteweg).
    * The velocity profile exponent zeta (2 for a parabola) sets the momentum
    * flux coefficient alpha = (zeta + 2)/(zeta + 1) and the viscous loss
    * N = 2 pi nu (zeta + 2).
@@ -29,7 +33,8 @@ namespace kessel::oned
     {
       olufsen,
       linear,
-      tube_law
+      tube_law,
+      membrane
     };
 
     std::string name;
@@ -39,16 +44,27 @@ namespace kessel::oned
     double      reference_pressure = 0.;
     double      profile_exponent   = 2.;
     double      k1 = 0., k2 = 0., k3 = 0.;
-    /// Eh/r0 of the linear law, or beta of the tube law.
+    /// Eh/r0 of the linear law, beta of the tube law, or E h of the
+    /// membrane (dyn/cm).
     double stiffness = 0.;
 
-    /// Eh/r0 (olufsen, linear) at reference area S0.
+    /// Eh/r0 (olufsen, linear, membrane) at reference area S0.
     double
     eh_over_r0(const double S0) const
     {
       if (law == Law::linear)
         return stiffness;
+      if (law == Law::membrane)
+        return stiffness / std::sqrt(S0 / M_PI);
       return k1 * std::exp(k2 * std::sqrt(S0 / M_PI)) + k3;
+    }
+
+    /// beta of the tube law and of the membrane (dyn/cm^3) at S0.
+    double
+    beta(const double S0) const
+    {
+      return law == Law::membrane ? std::sqrt(M_PI) * stiffness / S0 :
+                                    stiffness;
     }
 
     template <typename Number>
@@ -56,8 +72,8 @@ namespace kessel::oned
     pressure(const Number &S, const double S0) const
     {
       using std::sqrt;
-      if (law == Law::tube_law)
-        return reference_pressure + stiffness * (sqrt(S) - std::sqrt(S0));
+      if (law == Law::tube_law || law == Law::membrane)
+        return reference_pressure + beta(S0) * (sqrt(S) - std::sqrt(S0));
       return reference_pressure +
              4. / 3. * eh_over_r0(S0) * (1. - std::sqrt(S0) / sqrt(S));
     }
@@ -68,8 +84,8 @@ namespace kessel::oned
     dpressure_dS(const Number &S, const double S0) const
     {
       using std::sqrt;
-      if (law == Law::tube_law)
-        return stiffness / (2. * sqrt(S));
+      if (law == Law::tube_law || law == Law::membrane)
+        return beta(S0) / (2. * sqrt(S));
       return 2. / 3. * eh_over_r0(S0) * std::sqrt(S0) / (S * sqrt(S));
     }
 
@@ -81,6 +97,9 @@ namespace kessel::oned
       using std::sqrt;
       if (law == Law::tube_law)
         return Number(-stiffness / (2. * std::sqrt(S0)));
+      if (law == Law::membrane) // beta(S0) = sqrt(pi) E h / S0
+        return -beta(S0) / S0 * (sqrt(S) - std::sqrt(S0)) -
+               beta(S0) / (2. * std::sqrt(S0));
       const double dK_dS0 = law == Law::linear ?
                               0. :
                               k1 * k2 * std::exp(k2 * std::sqrt(S0 / M_PI)) /
@@ -94,9 +113,9 @@ namespace kessel::oned
     double
     area(const double P, const double S0) const
     {
-      if (law == Law::tube_law)
+      if (law == Law::tube_law || law == Law::membrane)
         {
-          const double r = (P - reference_pressure) / stiffness + std::sqrt(S0);
+          const double r = (P - reference_pressure) / beta(S0) + std::sqrt(S0);
           return r * r;
         }
       const double x =

@@ -360,6 +360,10 @@ namespace kessel::threed
     /// with the wall's volume rate (cm^3/s) returned.
     void
     setup_wall();
+    /// The membrane's dofs, and its rims on the caps held (zero velocity
+    /// in zero_constraints, before they close).
+    void
+    hold_wall_rims();
     void
     assemble_wall(bool with_matrix);
     void
