@@ -203,7 +203,8 @@ namespace kessel::apps
       "differently (on the demo: 1.6 % asymptotic error "
       "after cycle 1 with 1, 0.7 % with 10). Not applied with "
       "Navier-Stokes/Wall/Wall model = cmm: the 1D model then takes the 3D "
-      "membrane's own law, P = sqrt(pi) E h / S0 (sqrt(S) - sqrt(S0)).");
+      "membrane's own law of a tethered tube (the 3D wall's rims are "
+      "clamped), P = sqrt(pi) E h / ((1 - nu^2) S0) (sqrt(S) - sqrt(S0)).");
     prm.declare_entry("1D maximum cycles",
                       "60",
                       dealii::Patterns::Integer(1),
@@ -264,9 +265,12 @@ namespace kessel::apps
     options.network.density                    = flow.density;
     options.network.viscosity                  = flow.viscosity;
     // A membrane 3D wall: the 1D model takes its law and needs no factor.
+    // The 3D wall's rims are clamped, so its vessels keep their length as a
+    // tethered tube: hoop strain (1 - nu^2) p r / (E h).
     if (flow.wall.cmm)
       options.network.membrane_eh =
-        flow.wall.youngs_modulus * flow.wall.thickness;
+        flow.wall.youngs_modulus * flow.wall.thickness /
+        (1. - flow.wall.poisson_ratio * flow.wall.poisson_ratio);
     else
       {
         options.network.k1 *= oned_stiffness;
@@ -589,6 +593,12 @@ namespace kessel::apps
       for (unsigned int c = 0; c < 4; ++c)
         fields[j][c] = values[4 * j + c];
     solver.set_initial_condition(initial::NodalFunction(serial.points, fields));
+    // A membrane wall in equilibrium with the mapped pressure (the 1D
+    // model's area change under its membrane law).
+    if (flow.wall.cmm)
+      log << "Initial condition: the membrane wall charged to the mapped "
+             "pressure, volume "
+          << solver.charge_wall() << " cm^3\n";
     unsigned int k = 0;
     for (const auto &[name, rcr] : rcrs)
       {

@@ -3,6 +3,9 @@
 // as a state of the generalised-alpha step.
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/solver_cg.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_precondition.h>
 
 #include <kessel/threed/membrane_wall.h>
 #include <kessel/threed/navier_stokes.h>
@@ -206,6 +209,111 @@ namespace kessel::threed
                                                            dofs,
                                                            d->rhs);
         }
+  }
+
+
+
+  double
+  NavierStokes::charge_wall()
+  {
+    if (!d->parameters.wall.cmm)
+      return 0.;
+    const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
+                                                     d->wall_ids.end());
+    const unsigned int                         n = d->fe->n_dofs_per_cell();
+    DofTable                                   dof(n / 4);
+    for (unsigned int i = 0; i < n; ++i)
+      {
+        const auto [c, a] = d->fe->system_to_component_index(i);
+        dof[a][c]         = i;
+      }
+    // The velocity block's pattern holds every wall coupling.
+    dealii::TrilinosWrappers::SparseMatrix stiffness;
+    stiffness.reinit(d->jacobian.block(0, 0));
+    stiffness = 0.;
+    Vector load(d->owned[0], d->comm), x(d->owned[0], d->comm);
+    d->current = d->old_solution;
+    dealii::FEFaceValues<3>    face_values(*d->mapping,
+                                        *d->fe,
+                                        *d->face_quadrature,
+                                        dealii::update_values |
+                                          dealii::update_gradients |
+                                          dealii::update_normal_vectors |
+                                          dealii::update_JxW_values);
+    dealii::FullMatrix<double> cell_matrix(n, n), velocity_matrix;
+    dealii::Vector<double>     cell_rhs(n), zero(n), state(n), velocity_rhs;
+    std::vector<dealii::types::global_dof_index> dofs(n), velocity_dofs;
+    for (const auto &cell : d->dof.active_cell_iterators())
+      if (cell->is_locally_owned() && cell->at_boundary())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary() &&
+              walls.count(cell->face(f)->boundary_id()))
+            {
+              face_values.reinit(cell, f);
+              cell->get_dof_values(d->current, state);
+              cell_matrix = 0.;
+              cell_rhs    = 0.;
+              // K (no inertia: cm = 0; d(d)/d(d) = 1), then the load.
+              add_membrane_terms(face_values,
+                                 dof,
+                                 zero,
+                                 zero,
+                                 d->parameters.wall,
+                                 0.,
+                                 1.,
+                                 &cell_matrix,
+                                 cell_rhs);
+              for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+                {
+                  double p = 0.;
+                  for (const auto &node : dof)
+                    p += face_values.shape_value(node[3], q) * state(node[3]);
+                  for (const auto &node : dof)
+                    for (unsigned int c = 0; c < 3; ++c)
+                      cell_rhs(node[c]) +=
+                        p * face_values.shape_value(node[c], q) *
+                        face_values.normal_vector(q)[c] * face_values.JxW(q);
+                }
+              // The velocity rows and columns (global velocity indices are
+              // the block's).
+              cell->get_dof_indices(dofs);
+              velocity_dofs.clear();
+              std::vector<unsigned int> local;
+              for (unsigned int i = 0; i < n; ++i)
+                if (d->fe->system_to_component_index(i).first < 3)
+                  {
+                    velocity_dofs.push_back(dofs[i]);
+                    local.push_back(i);
+                  }
+              velocity_matrix.reinit(local.size(), local.size());
+              velocity_rhs.reinit(local.size());
+              for (unsigned int i = 0; i < local.size(); ++i)
+                {
+                  velocity_rhs(i) = cell_rhs(local[i]);
+                  for (unsigned int j = 0; j < local.size(); ++j)
+                    velocity_matrix(i, j) = cell_matrix(local[i], local[j]);
+                }
+              d->zero_constraints.distribute_local_to_global(
+                velocity_matrix, velocity_rhs, velocity_dofs, stiffness, load);
+            }
+    stiffness.compress(dealii::VectorOperation::add);
+    load.compress(dealii::VectorOperation::add);
+    // Dofs off the wall: identity rows.
+    for (const auto i : d->owned[0])
+      if (stiffness.diag_element(i) == 0.)
+        stiffness.set(i, i, 1.);
+    stiffness.compress(dealii::VectorOperation::insert);
+
+    dealii::TrilinosWrappers::PreconditionAMG                 amg;
+    dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
+    data.elliptic = true;
+    amg.initialize(stiffness, data);
+    dealii::SolverControl    control(2000, 1e-10 * load.l2_norm());
+    dealii::SolverCG<Vector> cg(control);
+    cg.solve(stiffness, x, load, amg);
+    d->displacement.block(0) = x;
+    d->displacement.scale(d->wall_mask);
+    return wall_volume_change();
   }
 
 

@@ -10,7 +10,9 @@
 // scatter by the irregular triangles (2.6 % at 16 and at 32 sides; the
 // mean converges). While the wall fills, the caps' flows do not balance;
 // with the wall's volume rate they do (continuity holds on the whole
-// boundary). Run on 1 and 2 ranks (same output).
+// boundary). The wall charged statically from the steady pressure
+// (NavierStokes::charge_wall, the mapped start's) holds the stepped state's
+// volume. Run on 1 and 2 ranks (same output).
 
 #include "threed_test.h"
 
@@ -114,4 +116,13 @@ main(int argc, char **argv)
       << (cap_imbalance > 1e-3 ? "yes" : "NO")
       << "; caps and wall, largest relative imbalance below 1e-6: "
       << (balance < 1e-6 ? "yes" : "NO") << '\n';
+
+  // The static charge of the wall from the steady pressure (what a mapped
+  // start does) against the stepped steady state.
+  const double stepped = solver.wall_volume_change();
+  const double charged = solver.charge_wall();
+  out << std::scientific << std::setprecision(3)
+      << "wall volume at the steady state " << stepped
+      << " cm^3; charged statically from its pressure, within 1e-4: "
+      << (std::abs(charged - stepped) < 1e-4 * stepped ? "yes" : "NO") << '\n';
 }

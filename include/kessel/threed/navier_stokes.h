@@ -252,6 +252,18 @@ namespace kessel::threed
     double
     wall_volume_change() const;
 
+    /**
+     * Sets the membrane wall's displacement to its static equilibrium with
+     * the current pressure (a mapped initial condition): K d = int_wall p
+     * N n with the membrane's stiffness and tissue support K and the rims
+     * clamped, solved by CG with AMG. A start from a pressure without it
+     * would begin with the wall deflated, and its first steps would draw
+     * the volume that fills it from the outlets. Returns the volume the
+     * wall then holds, int_wall d.n (cm^3); 0 with rigid walls. Collective.
+     */
+    double
+    charge_wall();
+
     /// The wall displacement (cm) at @p points on the wall (collective, as
     /// evaluate(); 0 with rigid walls and off the wall).
     std::vector<dealii::Tensor<1, 3>>
