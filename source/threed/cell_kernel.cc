@@ -6,6 +6,20 @@
 
 namespace kessel::threed
 {
+  DofTable
+  dof_table(const dealii::FiniteElement<3> &fe)
+  {
+    DofTable dof(fe.n_dofs_per_cell() / 4);
+    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+      {
+        const auto [c, a] = fe.system_to_component_index(i);
+        dof[a][c]         = i;
+      }
+    return dof;
+  }
+
+
+
   void
   assemble_cell(const dealii::FEValues<3>    &fe_values,
                 const DofTable               &dof,

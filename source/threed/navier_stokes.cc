@@ -377,7 +377,6 @@ namespace kessel::threed
     const double cm      = alpha_m / (gamma * dt); // d(u_t,n+am)/du_{n+1}
     const double cf      = alpha_f;                // d(u_n+af)/du_{n+1}
     const unsigned int n = d->fe->n_dofs_per_cell();
-    const unsigned int nv = n / 4;
     KernelCoefficients coefficients;
     coefficients.rho               = rho;
     coefficients.mu                = mu;
@@ -398,14 +397,7 @@ namespace kessel::threed
                                     dealii::update_JxW_values |
                                     dealii::update_inverse_jacobians);
     dealii::Vector<double> local_evaluation(n), local_current(n), local_rate(n);
-    // dof[a][c]: the cell dof of component c at node a (FESystem of four
-    // equal scalar elements).
-    DofTable dof(nv);
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        const auto [c, a] = d->fe->system_to_component_index(i);
-        dof[a][c]         = i;
-      }
+    const DofTable         dof = dof_table(*d->fe);
     // Backflow stabilisation on the faces of outlets closed by tractions
     // (not on a closed loop's inlet, where the flow enters by design).
     std::set<dealii::types::boundary_id> outlet_ids;

@@ -154,22 +154,17 @@ namespace kessel::threed
     const double cd = l.alpha_f * l.gamma * dt; // d(d_{n+af})/du_{n+1}
     const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
                                                      d->wall_ids.end());
-    const unsigned int                         n = d->fe->n_dofs_per_cell();
-    DofTable                                   dof(n / 4);
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        const auto [c, a] = d->fe->system_to_component_index(i);
-        dof[a][c]         = i;
-      }
-    dealii::FEFaceValues<3>    face_values(*d->mapping,
+    const unsigned int                         n   = d->fe->n_dofs_per_cell();
+    const DofTable                             dof = dof_table(*d->fe);
+    dealii::FEFaceValues<3>                    face_values(*d->mapping,
                                         *d->fe,
                                         *d->face_quadrature,
                                         dealii::update_values |
                                           dealii::update_gradients |
                                           dealii::update_normal_vectors |
                                           dealii::update_JxW_values);
-    dealii::FullMatrix<double> cell_matrix(n, n);
-    dealii::Vector<double>     cell_rhs(n), displacement(n), rate(n);
+    dealii::FullMatrix<double>                 cell_matrix(n, n);
+    dealii::Vector<double> cell_rhs(n), displacement(n), rate(n);
     std::vector<dealii::types::global_dof_index> dofs(n);
     for (const auto &cell : d->dof.active_cell_iterators())
       if (cell->is_locally_owned() && cell->at_boundary())
@@ -220,13 +215,8 @@ namespace kessel::threed
       return 0.;
     const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
                                                      d->wall_ids.end());
-    const unsigned int                         n = d->fe->n_dofs_per_cell();
-    DofTable                                   dof(n / 4);
-    for (unsigned int i = 0; i < n; ++i)
-      {
-        const auto [c, a] = d->fe->system_to_component_index(i);
-        dof[a][c]         = i;
-      }
+    const unsigned int                         n   = d->fe->n_dofs_per_cell();
+    const DofTable                             dof = dof_table(*d->fe);
     // The velocity block's pattern holds every wall coupling.
     dealii::TrilinosWrappers::SparseMatrix stiffness;
     stiffness.reinit(d->jacobian.block(0, 0));

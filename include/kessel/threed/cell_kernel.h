@@ -28,6 +28,10 @@ namespace kessel::threed
   /// node a (an FESystem of four equal scalar elements).
   using DofTable = std::vector<std::array<unsigned int, 4>>;
 
+  /// The DofTable of @p fe (an FESystem of four equal scalar elements).
+  DofTable
+  dof_table(const dealii::FiniteElement<3> &fe);
+
   /**
    * The stabilised (SUPG/PSPG/LSIC) equations of NavierStokes on one cell,
    * separate from the assembly loop so that they can be tested and tuned
