@@ -3,6 +3,7 @@
 #include <kessel/apps/periodic_watch.h>
 #include <kessel/base/atomic_file.h>
 #include <kessel/coupling/linear_outlet.h>
+#include <kessel/initial/outlet_shooting.h>
 #include <kessel/initial/star_network.h>
 #include <kessel/periodicity/report.h>
 
@@ -125,6 +126,21 @@ namespace kessel::apps
               << std::ceil(-tau / period * std::log(settings.tolerance))
               << " cycles to the tolerance\n"
               << std::defaultfloat;
+        // A deformable wall stores volume at the star's centre: the whole
+        // model's slowest mode (doc/threed.md, Deformable walls).
+        const double wall      = settings.wall_compliance;
+        const auto   with_wall = wall > 0. ?
+                                   initial::star_time_constants(networks, wall) :
+                                   std::vector<double>();
+        if (tau > 0. && !with_wall.empty())
+          log << "With the wall's compliance " << std::setprecision(4) << wall
+              << " cm^5/dyn at its centre: slowest time constant "
+              << with_wall.front() << " s (tau/T " << std::setprecision(3)
+              << with_wall.front() / period << "); from rest about "
+              << std::ceil(-with_wall.front() / period *
+                           std::log(settings.tolerance))
+              << " cycles to the tolerance\n"
+              << std::defaultfloat;
       }
     if (settings.acceleration == "surrogate-newton" && !linear)
       {
@@ -142,6 +158,10 @@ namespace kessel::apps
                "applied\n";
         return;
       }
+    if (settings.wall_compliance > 0.)
+      log << "Note: the surrogate-Newton outlet step shoots the outlets' "
+             "states with the rigid star's Jacobian; the wall's stored volume "
+             "is not part of it\n";
     shooting.emplace(networks, period);
     for (const unsigned int k : watched)
       shot.push_back(models.at(caps[k]));

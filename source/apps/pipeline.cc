@@ -504,7 +504,7 @@ namespace kessel::apps
       const auto start =
         initial::compute_oned_start(mesh.serial,
                                     run.initial_centerline(log, &mesh.serial),
-                                    run.oned_start_options(),
+                                    run.oned_start_options(mesh.serial),
                                     log);
       log << "Capacitor pressures from the 1D outlets (dyn/cm^2):";
       for (const auto &[name, p] : start.capacitor_pressures)

@@ -148,6 +148,7 @@ namespace kessel::apps
     prm.enter_subsection("Navier-Stokes");
     flow.parse_parameters(prm);
     mesh.parse_parameters(prm, directory);
+    flow.wall.resolve_file(directory, mesh.length_unit.cm_per_unit());
     n_steps = prm.get_integer("Number of time steps");
     outlet_conditions =
       network::parse_outlet_condition_entries(prm, directory, "Navier-Stokes");

@@ -277,11 +277,12 @@ namespace kessel::apps
                     dealii::ExcMessage("Navier-Stokes: Run until periodic "
                                        "needs a periodic inflow File."));
         PeriodicWatch::Settings settings;
-        settings.period         = inflow_table.period();
-        settings.time_step      = flow.time_step;
-        settings.tolerance      = periodicity_tolerance;
-        settings.maximum_cycles = maximum_cycles;
-        settings.acceleration   = outlet_acceleration;
+        settings.period          = inflow_table.period();
+        settings.time_step       = flow.time_step;
+        settings.tolerance       = periodicity_tolerance;
+        settings.maximum_cycles  = maximum_cycles;
+        settings.acceleration    = outlet_acceleration;
+        settings.wall_compliance = solver.wall_compliance();
         watch.emplace(
           settings, solver.cap_names(), outlet_conditions, models, print);
         total_steps = maximum_cycles * watch->steps_per_cycle();

@@ -14,6 +14,7 @@
 #include <kessel/network/centerline_extraction.h>
 #include <kessel/network/length_unit.h>
 #include <kessel/periodicity/outlet_model.h>
+#include <kessel/threed/wall_properties.h>
 
 #include <boost/serialization/string.hpp>
 #include <boost/serialization/vector.hpp>
@@ -252,7 +253,7 @@ namespace kessel::apps
 
 
   initial::OneDStartOptions
-  ThreeDRun::oned_start_options() const
+  ThreeDRun::oned_start_options(const network::VolumeMesh &mesh) const
   {
     AssertThrow(!inflow_file.empty(),
                 dealii::ExcMessage("Initial condition: Type = 1d needs a "
@@ -267,10 +268,26 @@ namespace kessel::apps
     // A membrane 3D wall: the 1D model takes its law and needs no factor.
     // The 3D wall's rims are clamped, so its vessels keep their length as a
     // tethered tube: hoop strain (1 - nu^2) p r / (E h).
+    // Where E and h vary, each centreline sample takes the wall nearest
+    // to it.
     if (flow.wall.cmm)
-      options.network.membrane_eh =
-        flow.wall.youngs_modulus * flow.wall.thickness /
-        (1. - flow.wall.poisson_ratio * flow.wall.poisson_ratio);
+      {
+        const double tether =
+          1. - flow.wall.poisson_ratio * flow.wall.poisson_ratio;
+        options.network.membrane_eh =
+          flow.wall.youngs_modulus * flow.wall.thickness / tether;
+        if (flow.wall.properties != threed::WallParameters::Properties::uniform)
+          {
+            const auto field =
+              std::make_shared<const threed::WallPropertyField>(flow.wall,
+                                                                mesh);
+            options.network.membrane_eh_at =
+              [field, tether](const dealii::Point<3> &x) {
+                const auto [E, h] = field->nearest(x);
+                return E * h / tether;
+              };
+          }
+      }
     else
       {
         options.network.k1 *= oned_stiffness;
@@ -390,7 +407,7 @@ namespace kessel::apps
         base::TimeSeries(sign * inflow_table.value(0.)) :
         base::TimeSeries(inflow_table.times(), inflow_values, "inflow");
     base::on_root(comm, [&]() {
-      auto options = oned_start_options();
+      auto options = oned_start_options(serial);
       // The 3D model's expected state at t = 0 mapped: the flows of the
       // steady split plus the rigid network's oscillation (a rigid 3D
       // model forces the inflow's split at once; the compliant 1D model's

@@ -46,11 +46,25 @@ namespace kessel::initial
     const std::vector<lumped::LinearOutlet> &outlets,
     const double                             period)
   {
-    AssertThrow(!outlets.empty() && period > 0.,
-                dealii::ExcMessage("Outlet shooting needs outlets and a "
-                                   "cardiac period."));
+    AssertThrow(period > 0.,
+                dealii::ExcMessage("Outlet shooting needs a cardiac period."));
+    star = star_matrix(outlets, 0.);
+    set_map(exponential_map(star, period));
+  }
+
+
+
+  dealii::FullMatrix<double>
+  star_matrix(const std::vector<lumped::LinearOutlet> &outlets,
+              const double                             centre)
+  {
+    AssertThrow(!outlets.empty() && centre >= 0.,
+                dealii::ExcMessage("The star network needs outlets and a "
+                                   "centre compliance >= 0."));
     // dx/dt = M x of the star network without inflow and sources:
-    // P_0 = sum_j (c_j.x_j / d_j) / sum_j (1 / d_j).
+    // P_0 = sum_j (c_j.x_j / d_j) / sum_j (1 / d_j) (no centre compliance);
+    // with one, P_0 is the last state, C_0 dP_0/dt = -sum_j (P_0 -
+    // c_j.x_j) / d_j.
     std::vector<unsigned int> first;
     unsigned int              m           = 0;
     double                    conductance = 0.;
@@ -64,7 +78,7 @@ namespace kessel::initial
         m += o.n_states();
         conductance += 1. / o.d;
       }
-    dealii::FullMatrix<double> M(m, m);
+    dealii::FullMatrix<double> M(m + (centre > 0.), m + (centre > 0.));
     for (unsigned int k = 0; k < outlets.size(); ++k)
       {
         const auto &o = outlets[k];
@@ -73,14 +87,34 @@ namespace kessel::initial
             for (unsigned int c = 0; c < o.n_states(); ++c)
               M(first[k] + r, first[k] + c) +=
                 o.M(r, c) - o.b[r] * o.c[c] / o.d;
-            for (unsigned int j = 0; j < outlets.size(); ++j)
-              for (unsigned int c = 0; c < outlets[j].n_states(); ++c)
-                M(first[k] + r, first[j] + c) +=
-                  o.b[r] * outlets[j].c[c] / (o.d * conductance * outlets[j].d);
+            if (centre > 0.)
+              M(first[k] + r, m) += o.b[r] / o.d;
+            else
+              for (unsigned int j = 0; j < outlets.size(); ++j)
+                for (unsigned int c = 0; c < outlets[j].n_states(); ++c)
+                  M(first[k] + r, first[j] + c) +=
+                    o.b[r] * outlets[j].c[c] /
+                    (o.d * conductance * outlets[j].d);
           }
+        if (centre > 0.)
+          for (unsigned int c = 0; c < o.n_states(); ++c)
+            M(m, first[k] + c) += o.c[c] / (o.d * centre);
       }
-    star = M;
-    set_map(exponential_map(M, period));
+    if (centre > 0.)
+      M(m, m) = -conductance / centre;
+    return M;
+  }
+
+
+
+  std::vector<double>
+  star_time_constants(const std::vector<lumped::LinearOutlet> &outlets,
+                      const double                             centre)
+  {
+    lumped::LinearOutlet l;
+    l.M = star_matrix(outlets, centre);
+    l.b.reinit(l.M.m());
+    return l.time_constants();
   }
 
 

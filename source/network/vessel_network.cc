@@ -232,6 +232,10 @@ namespace kessel::network
             s.area_in     = branch.area[i0];
             s.area_out    = branch.area[i1];
             // R, C, L integrated along the samples (trapezoidal rule).
+            const auto eh = [&](const std::size_t j) {
+              return p.membrane_eh_at ? p.membrane_eh_at(branch.points[j]) :
+                                        p.membrane_eh;
+            };
             for (std::size_t k = i0; k < i1; ++k)
               {
                 const double ds =
@@ -243,7 +247,7 @@ namespace kessel::network
                   // 2 A r / (E h) of the membrane.
                   const double compliance =
                     p.membrane_eh > 0. ?
-                      2. * A * r / p.membrane_eh :
+                      2. * A * r / eh(j) :
                       3. * A / (2. * (p.k1 * std::exp(p.k2 * r) + p.k3));
                   return which == 0 ? 8. * mu / (M_PI * r * r * r * r) :
                          which == 1 ? compliance :
@@ -252,6 +256,8 @@ namespace kessel::network
                 s.resistance += 0.5 * ds * (f(k, 0) + f(k + 1, 0));
                 s.capacitance += 0.5 * ds * (f(k, 1) + f(k + 1, 1));
                 s.inductance += 0.5 * ds * (f(k, 2) + f(k + 1, 2));
+                if (p.membrane_eh > 0.)
+                  s.membrane_eh += 0.5 * ds * (eh(k) + eh(k + 1)) / s.length;
               }
             s.inlet_node  = node;
             s.outlet_node = add_node(branch.points[i1]);
@@ -347,6 +353,8 @@ namespace kessel::network
         material.stiffness = p.membrane_eh;
       }
     m.materials["MAT1"] = material;
+    // A membrane that varies: a material per segment with its E h.
+    const bool per_segment = p.membrane_eh > 0. && p.membrane_eh_at;
     for (unsigned int s = 0; s < segments.size(); ++s)
       {
         const VesselSegment &v = segments[s];
@@ -364,6 +372,13 @@ namespace kessel::network
         seg.area_in     = v.area_in;
         seg.area_out    = v.area_out;
         seg.material    = "MAT1";
+        if (per_segment)
+          {
+            seg.material                        = "MAT" + std::to_string(s + 2);
+            m.materials[seg.material]           = material;
+            m.materials[seg.material].name      = seg.material;
+            m.materials[seg.material].stiffness = v.membrane_eh;
+          }
         if (!v.outlet.empty())
           {
             const OutletCondition &c = outlet_condition(p, v.outlet);

@@ -1,9 +1,11 @@
 // The vessel wall of the coupled momentum method: a thin linear-elastic
 // membrane on the wall faces, moving with the fluid at the wall.
+#include <kessel/base/atomic_file.h>
 #include <kessel/threed/membrane_wall.h>
 
 #include <array>
 #include <cmath>
+#include <sstream>
 
 namespace kessel::threed
 {
@@ -42,6 +44,39 @@ namespace kessel::threed
                       dealii::Patterns::Double(0.),
                       "k_s of the surrounding tissue, a traction -k_s d on "
                       "the wall per unit displacement (dyn/cm^3; cmm only).");
+    prm.declare_entry(
+      "Wall properties",
+      "uniform",
+      dealii::Patterns::Selection("uniform|per face|file"),
+      "Where E and h vary (cmm only). uniform: Young's modulus and "
+      "Thickness everywhere. per face: Face properties by wall face "
+      "(the others uniform). file: the point arrays of Properties file, "
+      "interpolated at the wall's nearest point of that surface. The "
+      "1D/0D models of the run take E h at the wall nearest to each "
+      "centreline sample. Poisson ratio, Density and Tissue support stay "
+      "uniform.");
+    prm.declare_entry("Face properties",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "per face: 'face: E h; face: E h' with the wall "
+                      "face's name, E in dyn/cm^2 and h in cm, e.g. "
+                      "'wall_aorta: 7e6 0.1; wall_right_iliac: 5e6 0.08'.");
+    prm.declare_entry("Properties file",
+                      "",
+                      dealii::Patterns::Anything(),
+                      "file: a .vtp surface of the wall (SimVascular's, "
+                      "in the mesh's length unit, relative to the parameter "
+                      "file) with point arrays of E (dyn/cm^2) and h (in "
+                      "the mesh's length unit).");
+    prm.declare_entry("Young's modulus array",
+                      "Young_Mod",
+                      dealii::Patterns::Anything(),
+                      "file: the point array of E (dyn/cm^2).");
+    prm.declare_entry("Thickness array",
+                      "thickness",
+                      dealii::Patterns::Anything(),
+                      "file: the point array of h (the mesh's length "
+                      "unit).");
     prm.leave_subsection();
   }
 
@@ -51,13 +86,45 @@ namespace kessel::threed
   WallParameters::parse_parameters(dealii::ParameterHandler &prm)
   {
     prm.enter_subsection("Wall");
-    cmm            = prm.get("Wall model") == "cmm";
-    youngs_modulus = prm.get_double("Young's modulus");
-    thickness      = prm.get_double("Thickness");
-    poisson_ratio  = prm.get_double("Poisson ratio");
-    density        = prm.get_double("Density");
-    tissue_support = prm.get_double("Tissue support");
+    cmm                     = prm.get("Wall model") == "cmm";
+    youngs_modulus          = prm.get_double("Young's modulus");
+    thickness               = prm.get_double("Thickness");
+    poisson_ratio           = prm.get_double("Poisson ratio");
+    density                 = prm.get_double("Density");
+    tissue_support          = prm.get_double("Tissue support");
+    const std::string where = prm.get("Wall properties");
+    properties              = where == "uniform"  ? Properties::uniform :
+                              where == "per face" ? Properties::per_face :
+                                                    Properties::file;
+    properties_file         = prm.get("Properties file");
+    modulus_array           = prm.get("Young's modulus array");
+    thickness_array         = prm.get("Thickness array");
+    face_properties.clear();
+    for (const std::string &item :
+         dealii::Utilities::split_string_list(prm.get("Face properties"), ';'))
+      {
+        const auto         colon = item.find(':');
+        std::istringstream in(
+          colon == std::string::npos ? "" : item.substr(colon + 1));
+        double      E = 0., h = 0.;
+        std::string rest;
+        AssertThrow(colon != std::string::npos && (in >> E >> h) &&
+                      !(in >> rest) && E > 0. && h > 0.,
+                    dealii::ExcMessage("Wall/Face properties entry '" + item +
+                                       "': expected 'face: E h' with E > 0 "
+                                       "(dyn/cm^2) and h > 0 (cm)."));
+        face_properties[dealii::Utilities::trim(item.substr(0, colon))] = {E,
+                                                                           h};
+      }
     prm.leave_subsection();
+    AssertThrow(!cmm || properties != Properties::per_face ||
+                  !face_properties.empty(),
+                dealii::ExcMessage("Wall properties = per face needs Face "
+                                   "properties."));
+    AssertThrow(!cmm || properties != Properties::file ||
+                  !properties_file.empty(),
+                dealii::ExcMessage("Wall properties = file needs a "
+                                   "Properties file."));
     AssertThrow(!cmm || (youngs_modulus > 0. && thickness > 0.),
                 dealii::ExcMessage("Wall model = cmm needs a positive "
                                    "Young's modulus and Thickness."));
@@ -66,35 +133,48 @@ namespace kessel::threed
 
 
   void
-  add_membrane_terms(const dealii::FEFaceValues<3> &face_values,
-                     const DofTable                &dof,
-                     const dealii::Vector<double>  &displacement,
-                     const dealii::Vector<double>  &rate,
-                     const WallParameters          &wall,
-                     const double                   cm,
-                     const double                   cd,
-                     dealii::FullMatrix<double>    *matrix,
-                     dealii::Vector<double>        &cell_rhs)
+  WallParameters::resolve_file(const std::string &directory, const double unit)
+  {
+    if (!properties_file.empty())
+      properties_file = base::resolve_path(properties_file, directory);
+    cm_per_unit = unit;
+  }
+
+
+
+  void
+  add_membrane_terms(const dealii::FEFaceValues<3>                &face_values,
+                     const DofTable                               &dof,
+                     const dealii::Vector<double>                 &displacement,
+                     const dealii::Vector<double>                 &rate,
+                     const WallParameters                         &wall,
+                     const std::vector<std::pair<double, double>> &at_q,
+                     const double                                  cm,
+                     const double                                  cd,
+                     dealii::FullMatrix<double>                   *matrix,
+                     dealii::Vector<double>                       &cell_rhs)
   {
     const unsigned int nv = dof.size();
     AssertThrow(nv <= 8, dealii::ExcMessage("At most 8 nodes per cell."));
-    const double h = wall.thickness, nu = wall.poisson_ratio;
-    // Plane stress, and the shear correction of the transverse shears.
-    const double lambda = wall.youngs_modulus / (1. - nu * nu);
-    const double mu     = 0.5 * wall.youngs_modulus / (1. + nu);
-    const std::array<std::array<double, 5>, 5> D = {
-      {{{lambda, lambda * nu, 0., 0., 0.}},
-       {{lambda * nu, lambda, 0., 0., 0.}},
-       {{0., 0., mu, 0., 0.}},
-       {{0., 0., 0., 5. / 6. * mu, 0.}},
-       {{0., 0., 0., 0., 5. / 6. * mu}}}};
-    const double mass = wall.density * h * cm + wall.tissue_support * cd;
+    AssertDimension(at_q.size(), face_values.n_quadrature_points);
+    const double nu = wall.poisson_ratio;
 
     // B[a][c]: the strains of a unit displacement of node a in direction c.
     std::array<std::array<std::array<double, 5>, 3>, 8> B;
     std::array<double, 8>                               phi;
     for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
       {
+        const auto [E, h] = at_q[q];
+        // Plane stress, and the shear correction of the transverse shears.
+        const double                               lambda = E / (1. - nu * nu);
+        const double                               mu     = 0.5 * E / (1. + nu);
+        const std::array<std::array<double, 5>, 5> D      = {
+               {{{lambda, lambda * nu, 0., 0., 0.}},
+                {{lambda * nu, lambda, 0., 0., 0.}},
+                {{0., 0., mu, 0., 0.}},
+                {{0., 0., 0., 5. / 6. * mu, 0.}},
+                {{0., 0., 0., 0., 5. / 6. * mu}}}};
+        const double mass = wall.density * h * cm + wall.tissue_support * cd;
         const dealii::Tensor<1, 3> n = face_values.normal_vector(q);
         // Any orthonormal pair in the face: the material is isotropic in
         // its plane.

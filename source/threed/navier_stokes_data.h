@@ -164,6 +164,16 @@ namespace kessel::threed
     dealii::IndexSet wall_dofs;
     BlockVector      wall_mask, wall_weights, displacement;
     BlockVector      displacement_level;
+    /// (E, h) at the quadrature points of each owned wall face, by
+    /// (active cell index, face): WallPropertyField asked once.
+    std::map<std::pair<unsigned int, unsigned int>,
+             std::vector<std::pair<double, double>>>
+      wall_properties;
+    const std::vector<std::pair<double, double>> &
+    wall_properties_of(const unsigned int cell, const unsigned int face) const
+    {
+      return wall_properties.at({cell, face});
+    }
     /// The Stokes equations (project_velocity): no convection, SUPG or
     /// backflow terms.
     bool stokes = false;

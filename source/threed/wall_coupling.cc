@@ -1,6 +1,7 @@
 // The membrane wall of the coupled momentum method in the 3D solver: its
 // dofs and flux weights, its terms in the Newton system, its displacement
 // as a state of the generalised-alpha step.
+#include <deal.II/base/bounding_box.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/solver_cg.h>
@@ -9,6 +10,7 @@
 
 #include <kessel/threed/membrane_wall.h>
 #include <kessel/threed/navier_stokes.h>
+#include <kessel/threed/wall_properties.h>
 
 #include "navier_stokes_data.h"
 
@@ -66,10 +68,11 @@ namespace kessel::threed
   void
   NavierStokes::setup_wall()
   {
+    const auto &p = d->parameters.wall;
     for (BlockVector *v : {&d->wall_mask, &d->wall_weights, &d->displacement})
       v->reinit(d->owned, d->comm);
     d->displacement_level.reinit(d->owned, d->relevant, d->comm);
-    if (!d->parameters.wall.cmm)
+    if (!p.cmm)
       return;
     const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
                                                      d->wall_ids.end());
@@ -78,14 +81,18 @@ namespace kessel::threed
         d->wall_mask(i) = 1.;
     d->wall_mask.compress(dealii::VectorOperation::insert);
 
-    // int_wall N n: Q_wall = weights . u.
-    dealii::FEFaceValues<3>                      face_values(*d->mapping,
+    // int_wall N n: Q_wall = weights . u; E and h at the quadrature points.
+    const WallPropertyField field(d->parameters.wall, d->mesh.serial);
+    d->wall_properties.clear();
+    double                  E[2] = {1e300, 0.}, h[2] = {1e300, 0.};
+    dealii::FEFaceValues<3> face_values(*d->mapping,
                                         *d->fe,
                                         *d->face_quadrature,
                                         dealii::update_values |
+                                          dealii::update_quadrature_points |
                                           dealii::update_normal_vectors |
                                           dealii::update_JxW_values);
-    const unsigned int                           n = d->fe->n_dofs_per_cell();
+    const unsigned int      n = d->fe->n_dofs_per_cell();
     std::vector<dealii::types::global_dof_index> dofs(n);
     dealii::Vector<double>                       local(n);
     for (const auto &cell : d->dof.active_cell_iterators())
@@ -95,6 +102,15 @@ namespace kessel::threed
               walls.count(cell->face(f)->boundary_id()))
             {
               face_values.reinit(cell, f);
+              auto &at_q = d->wall_properties[{cell->active_cell_index(), f}];
+              for (const auto &x : face_values.get_quadrature_points())
+                {
+                  at_q.push_back(field.at(x, cell->face(f)->boundary_id()));
+                  E[0] = std::min(E[0], at_q.back().first);
+                  E[1] = std::max(E[1], at_q.back().first);
+                  h[0] = std::min(h[0], at_q.back().second);
+                  h[1] = std::max(h[1], at_q.back().second);
+                }
               local = 0.;
               for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
                 for (unsigned int i = 0; i < n; ++i)
@@ -110,6 +126,32 @@ namespace kessel::threed
               d->wall_weights.add(dofs, local);
             }
     d->wall_weights.compress(dealii::VectorOperation::add);
+
+    // What the wall got, and how far its file's surface was.
+    E[0] = dealii::Utilities::MPI::min(E[0], d->comm);
+    h[0] = dealii::Utilities::MPI::min(h[0], d->comm);
+    E[1] = dealii::Utilities::MPI::max(E[1], d->comm);
+    h[1] = dealii::Utilities::MPI::max(h[1], d->comm);
+    const double distance =
+      dealii::Utilities::MPI::max(field.largest_distance(), d->comm);
+    d->out << "Wall: E " << E[0] << " to " << E[1] << " dyn/cm^2, h " << h[0]
+           << " to " << h[1] << " cm";
+    if (p.properties == WallParameters::Properties::file)
+      d->out << " (from " << p.properties_file << "; the wall lies within "
+             << distance << " cm of its surface)";
+    d->out << '\n';
+    // A file of another model or in another length unit.
+    dealii::BoundingBox<3> box(d->mesh.serial.points);
+    const double size = box.get_boundary_points().first.distance(
+      box.get_boundary_points().second);
+    AssertThrow(distance <= 0.05 * size,
+                dealii::ExcMessage(
+                  "The wall properties file '" + p.properties_file +
+                  "' lies up to " + std::to_string(distance) +
+                  " cm from the wall (more than 5 % of the mesh's size "
+                  "of " +
+                  std::to_string(size) +
+                  " cm): another model, or another length unit?"));
   }
 
 
@@ -183,15 +225,17 @@ namespace kessel::threed
                     any = true;
                   }
                 face_values.reinit(cell, f);
-                add_membrane_terms(face_values,
-                                   dof,
-                                   displacement,
-                                   rate,
-                                   p.wall,
-                                   cm,
-                                   cd,
-                                   with_matrix ? &cell_matrix : nullptr,
-                                   cell_rhs);
+                add_membrane_terms(
+                  face_values,
+                  dof,
+                  displacement,
+                  rate,
+                  p.wall,
+                  d->wall_properties_of(cell->active_cell_index(), f),
+                  cm,
+                  cd,
+                  with_matrix ? &cell_matrix : nullptr,
+                  cell_rhs);
               }
           if (!any)
             continue;
@@ -210,6 +254,25 @@ namespace kessel::threed
 
   double
   NavierStokes::charge_wall()
+  {
+    return solve_wall_charge(false);
+  }
+
+
+
+  double
+  NavierStokes::wall_compliance()
+  {
+    const BlockVector kept(d->displacement);
+    const double      volume = solve_wall_charge(true);
+    d->displacement          = kept;
+    return volume;
+  }
+
+
+
+  double
+  NavierStokes::solve_wall_charge(const bool unit_pressure)
   {
     if (!d->parameters.wall.cmm)
       return 0.;
@@ -244,20 +307,23 @@ namespace kessel::threed
               cell_matrix = 0.;
               cell_rhs    = 0.;
               // K (no inertia: cm = 0; d(d)/d(d) = 1), then the load.
-              add_membrane_terms(face_values,
-                                 dof,
-                                 zero,
-                                 zero,
-                                 d->parameters.wall,
-                                 0.,
-                                 1.,
-                                 &cell_matrix,
-                                 cell_rhs);
+              add_membrane_terms(
+                face_values,
+                dof,
+                zero,
+                zero,
+                d->parameters.wall,
+                d->wall_properties_of(cell->active_cell_index(), f),
+                0.,
+                1.,
+                &cell_matrix,
+                cell_rhs);
               for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
                 {
-                  double p = 0.;
-                  for (const auto &node : dof)
-                    p += face_values.shape_value(node[3], q) * state(node[3]);
+                  double p = unit_pressure ? 1. : 0.;
+                  if (!unit_pressure)
+                    for (const auto &node : dof)
+                      p += face_values.shape_value(node[3], q) * state(node[3]);
                   for (const auto &node : dof)
                     for (unsigned int c = 0; c < 3; ++c)
                       cell_rhs(node[c]) +=

@@ -1,6 +1,6 @@
 // Shared by the network tests that check error messages: runs a callable
 // and prints the "Additional information" of the deal.II exception it
-// throws, on one line (or "no error").
+// throws, on one line (or "no error"), to @p out (MPI tests: rank 0's).
 
 #ifndef KESSEL_TESTS_NETWORK_EXPECT_ERROR_H
 #define KESSEL_TESTS_NETWORK_EXPECT_ERROR_H
@@ -12,12 +12,12 @@
 
 template <typename F>
 void
-expect_error(const std::string &what, const F &f)
+expect_error(const std::string &what, const F &f, std::ostream &out = std::cout)
 {
   try
     {
       f();
-      std::cout << what << ": no error\n";
+      out << what << ": no error\n";
     }
   catch (const dealii::ExceptionBase &e)
     {
@@ -30,8 +30,7 @@ expect_error(const std::string &what, const F &f)
           c = ' ';
       while (text.find("  ") != std::string::npos)
         text.replace(text.find("  "), 2, " ");
-      std::cout << what << ": " << text.substr(text.find_first_not_of(' '))
-                << '\n';
+      out << what << ": " << text.substr(text.find_first_not_of(' ')) << '\n';
     }
 }
 

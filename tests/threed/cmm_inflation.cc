@@ -12,7 +12,8 @@
 // with the wall's volume rate they do (continuity holds on the whole
 // boundary). The wall charged statically from the steady pressure
 // (NavierStokes::charge_wall, the mapped start's) holds the stepped state's
-// volume. Run on 1 and 2 ranks (same output).
+// volume; its compliance (the wall under a unit pressure) times the
+// pressure holds it too. Run on 1 and 2 ranks (same output).
 
 #include "threed_test.h"
 
@@ -125,4 +126,31 @@ main(int argc, char **argv)
       << "wall volume at the steady state " << stepped
       << " cm^3; charged statically from its pressure, within 1e-4: "
       << (std::abs(charged - stepped) < 1e-4 * stepped ? "yes" : "NO") << '\n';
+
+  // The wall's compliance (a uniform unit pressure): the charge is linear
+  // in the pressure, nearly uniform here (the Poiseuille drop is 0.7 % of
+  // the outlet's pressure, and its odd part adds no volume). Against the
+  // tethered 16-gon, whose area grows by 16 sin(pi/8) R d_r, less the shear
+  // layers at the clamped rims: without bending, the radial balance
+  // kappa mu h w'' - E h w / ((1 - nu^2) R^2) + p = 0 (kappa = 5/6) lets w
+  // rise from the rim over l = R sqrt(5 (1 - nu) / 12), and each rim takes
+  // l of the length.
+  const double compliance = solver.wall_compliance();
+  const double middle =
+    solver.evaluate({dealii::Point<3>(0., 0., 0.5 * L)})[0][3];
+  const double layer    = R * std::sqrt(5. * (1. - nu) / 12.);
+  const double tethered = 16. * std::sin(M_PI / 8.) * R * R * R *
+                          (L - 2. * layer) * (1. - nu * nu) * polygon / (E * h);
+  out << "wall compliance " << compliance
+      << " cm^5/dyn: the charged volume against it times the pressure at "
+         "mid-length within 1e-3: "
+      << (std::abs(charged / (compliance * middle) - 1.) < 1e-3 ? "yes" : "NO")
+      << "; against the tethered 16-gon's with the rims' shear layers "
+      << tethered << ", within 3 %: "
+      << (std::abs(compliance / tethered - 1.) < 0.03 ? "yes" : "NO")
+      << "; displacement kept: "
+      << (std::abs(solver.wall_volume_change() - charged) < 1e-12 * charged ?
+            "yes" :
+            "NO")
+      << '\n';
 }

@@ -35,6 +35,9 @@ namespace kessel::apps
       unsigned int maximum_cycles = 20;
       /// none or surrogate-newton.
       std::string acceleration = "none";
+      /// The 3D wall's compliance dV/dp (cm^5/dyn; 0: rigid): it stores
+      /// volume in front of the outlets, the centre of their star network.
+      double wall_compliance = 0.;
     };
 
     /**

@@ -108,7 +108,7 @@ namespace kessel::apps
     /// run's inflow, outlet conditions, density and viscosity; results in
     /// <Output directory>/initial.
     initial::OneDStartOptions
-    oned_start_options() const;
+    oned_start_options(const network::VolumeMesh &mesh) const;
 
     /// What a run did and how long its stages took (wall s, rank 0).
     struct Statistics

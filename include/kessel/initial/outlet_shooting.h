@@ -33,6 +33,23 @@ namespace kessel::initial
    * sum_k Q_k = 0; for RCRs this is the star above. Each outlet needs a
    * series resistance d_k > 0 (Rp, Ra1).
    */
+  /**
+   * dx/dt = M x of the star network of @p outlets (see OutletShooting)
+   * without inflow and sources. With a @p centre compliance > 0 (cm^5/dyn:
+   * a deformable 3D wall's dV/dp) the centre node stores volume, C_0 dP_0/dt
+   * = Q_in - sum_k (P_0 - c_k.x_k)/d_k, and its pressure P_0 is the last
+   * state; without, P_0 follows the outlets at once.
+   */
+  dealii::FullMatrix<double>
+  star_matrix(const std::vector<lumped::LinearOutlet> &outlets, double centre);
+
+  /// The time constants (s, slowest first) of star_matrix(): the whole
+  /// model's modes. A compliant wall lengthens the slowest one, about
+  /// Rd (C + C_0) for one RCR with Rp << Rd.
+  std::vector<double>
+  star_time_constants(const std::vector<lumped::LinearOutlet> &outlets,
+                      double                                   centre);
+
   class OutletShooting
   {
   public:

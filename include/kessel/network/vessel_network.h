@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,8 +31,11 @@ namespace kessel::network
     /// models take the membrane law of the 3D model's coupled momentum
     /// method (oned::Material::Law::membrane) instead of Olufsen's. Set by
     /// a 3D run with Wall model = cmm, not a parameter of its own.
-    double membrane_eh        = 0.;
-    double reference_pressure = 0.;
+    double membrane_eh = 0.;
+    /// E h (dyn/cm) at a centreline sample where the membrane varies (a
+    /// 3D run's Wall properties); empty: membrane_eh everywhere.
+    std::function<double(const dealii::Point<3> &)> membrane_eh_at;
+    double                                          reference_pressure = 0.;
     /// Inflow table (t [s], Q [cm^3/s]) and its sign convention.
     std::string      inflow_file;
     bool             inflow_positive_into_model = true;
@@ -60,7 +64,10 @@ namespace kessel::network
     /// compliance int 3 A r / (2 Eh) ds (Olufsen) or int 2 A r / (E h) ds
     /// (membrane) (cm^5/dyn), inductance
     /// int rho / A ds (g/cm^4).
-    double       resistance = 0., capacitance = 0., inductance = 0.;
+    double resistance = 0., capacitance = 0., inductance = 0.;
+    /// The membrane's E h along the segment (its length mean, dyn/cm; 0
+    /// without a membrane wall): the 1D model's wall of the segment.
+    double       membrane_eh = 0.;
     unsigned int inlet_node = 0, outlet_node = 0;
     /// Index range [first_point, last_point] of the segment's samples in its
     /// centreline branch (the 1D-to-3D map locates centreline points in it).

@@ -264,6 +264,16 @@ namespace kessel::threed
     double
     charge_wall();
 
+    /**
+     * The wall's compliance dV/dp (cm^5/dyn): the volume int_wall d.n the
+     * wall holds under a uniform unit pressure (K d = int_wall N n, as
+     * charge_wall()); the displacement is left as it was. It stores volume
+     * in front of the outlets and lengthens the model's time constants
+     * (PeriodicWatch). 0 with rigid walls. Collective.
+     */
+    double
+    wall_compliance();
+
     /// The wall displacement (cm) at @p points on the wall (collective, as
     /// evaluate(); 0 with rigid walls and off the wall).
     std::vector<dealii::Tensor<1, 3>>
@@ -382,6 +392,10 @@ namespace kessel::threed
     compute_wall_level(double dt);
     double
     commit_wall(double dt);
+    /// charge_wall() from the current pressure, or from a uniform unit
+    /// pressure (wall_compliance()).
+    double
+    solve_wall_charge(bool unit_pressure);
     /// The generalised-alpha levels of the current iterate (u_t at n+1 in
     /// @p rate_new, the ghosted states the assembly reads).
     void
