@@ -276,6 +276,8 @@ namespace kessel::apps
           1. - flow.wall.poisson_ratio * flow.wall.poisson_ratio;
         options.network.membrane_eh =
           flow.wall.youngs_modulus * flow.wall.thickness / tether;
+        // The 3D wall has its meshed shape at the prestress pressure.
+        options.network.reference_pressure = flow.wall.prestress;
         if (flow.wall.properties != threed::WallParameters::Properties::uniform)
           {
             const auto field =
@@ -327,8 +329,19 @@ namespace kessel::apps
     std::map<std::string, double> pc;
     for (const auto &[name, rcr] : rcrs)
       pc[name] = rcr->capacitor_pressure();
+    // A membrane wall starts in equilibrium with the start's pressure (at
+    // rest: deflated by its prestress p0).
+    const auto charge = [&](const std::string &what) {
+      if (flow.wall.cmm)
+        log << "Initial condition: the membrane wall charged to the " << what
+            << " pressure, volume " << solver.charge_wall() << " cm^3\n";
+    };
     if (initial_condition == "zero")
-      return pc;
+      {
+        if (flow.wall.prestress != 0.)
+          charge("zero");
+        return pc;
+      }
 
     if (initial_condition == "steady")
       {
@@ -353,6 +366,7 @@ namespace kessel::apps
               r.distal_pressure_at(0.) + r.distal_resistance * result.flows[k];
             rcr->second->set_capacitor_pressure(pc[rcr->first]);
           }
+        charge("steady");
         return pc;
       }
 
@@ -610,12 +624,8 @@ namespace kessel::apps
       for (unsigned int c = 0; c < 4; ++c)
         fields[j][c] = values[4 * j + c];
     solver.set_initial_condition(initial::NodalFunction(serial.points, fields));
-    // A membrane wall in equilibrium with the mapped pressure (the 1D
-    // model's area change under its membrane law).
-    if (flow.wall.cmm)
-      log << "Initial condition: the membrane wall charged to the mapped "
-             "pressure, volume "
-          << solver.charge_wall() << " cm^3\n";
+    // The 1D model's area change under its membrane law.
+    charge("mapped");
     unsigned int k = 0;
     for (const auto &[name, rcr] : rcrs)
       {

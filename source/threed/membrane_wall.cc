@@ -45,6 +45,17 @@ namespace kessel::threed
                       "k_s of the surrounding tissue, a traction -k_s d on "
                       "the wall per unit displacement (dyn/cm^3; cmm only).");
     prm.declare_entry(
+      "Prestress pressure",
+      "0",
+      dealii::Patterns::Double(),
+      "p0: the pressure at which the wall has the mesh's shape (dyn/cm^2; "
+      "cmm only). An image-based vessel is imaged loaded (e.g. at its "
+      "diastolic pressure); with p0 the membrane is prestressed to hold p0 "
+      "in that shape and deforms by p - p0 (an in-plane stress in "
+      "equilibrium with p0; its geometric stiffness is neglected, as the "
+      "small-strain membrane does). The 1D/0D models of a cmm run take p0 "
+      "as their reference pressure.");
+    prm.declare_entry(
       "Wall properties",
       "uniform",
       dealii::Patterns::Selection("uniform|per face|file"),
@@ -92,6 +103,7 @@ namespace kessel::threed
     poisson_ratio           = prm.get_double("Poisson ratio");
     density                 = prm.get_double("Density");
     tissue_support          = prm.get_double("Tissue support");
+    prestress               = prm.get_double("Prestress pressure");
     const std::string where = prm.get("Wall properties");
     properties              = where == "uniform"  ? Properties::uniform :
                               where == "per face" ? Properties::per_face :
@@ -210,8 +222,9 @@ namespace kessel::threed
         for (unsigned int s = 0; s < 5; ++s)
           for (unsigned int t = 0; t < 5; ++t)
             stress[s] += h * D[s][t] * strain[t];
+        // The prestress holds p0 in the reference shape.
         const dealii::Tensor<1, 3> force =
-          wall.density * h * u_t + wall.tissue_support * d;
+          wall.density * h * u_t + wall.tissue_support * d + wall.prestress * n;
         for (unsigned int a = 0; a < nv; ++a)
           for (unsigned int c = 0; c < 3; ++c)
             {

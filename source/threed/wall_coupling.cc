@@ -142,7 +142,7 @@ namespace kessel::threed
     d->out << '\n';
     // A file of another model or in another length unit.
     dealii::BoundingBox<3> box(d->mesh.serial.points);
-    const double size = box.get_boundary_points().first.distance(
+    const double           size = box.get_boundary_points().first.distance(
       box.get_boundary_points().second);
     AssertThrow(distance <= 0.05 * size,
                 dealii::ExcMessage(
@@ -280,6 +280,9 @@ namespace kessel::threed
                                                      d->wall_ids.end());
     const unsigned int                         n   = d->fe->n_dofs_per_cell();
     const DofTable                             dof = dof_table(*d->fe);
+    // K alone: the prestress enters the load below.
+    WallParameters stiffness_only = d->parameters.wall;
+    stiffness_only.prestress      = 0.;
     // The velocity block's pattern holds every wall coupling.
     dealii::TrilinosWrappers::SparseMatrix stiffness;
     stiffness.reinit(d->jacobian.block(0, 0));
@@ -312,7 +315,7 @@ namespace kessel::threed
                 dof,
                 zero,
                 zero,
-                d->parameters.wall,
+                stiffness_only,
                 d->wall_properties_of(cell->active_cell_index(), f),
                 0.,
                 1.,
@@ -320,7 +323,8 @@ namespace kessel::threed
                 cell_rhs);
               for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
                 {
-                  double p = unit_pressure ? 1. : 0.;
+                  // The membrane holds p - p0 (its prestress p0).
+                  double p = unit_pressure ? 1. : -d->parameters.wall.prestress;
                   if (!unit_pressure)
                     for (const auto &node : dof)
                       p += face_values.shape_value(node[3], q) * state(node[3]);

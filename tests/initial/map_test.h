@@ -90,7 +90,7 @@ end
 
   // The map and the 1D state once more, serially (rank 0 computed them for
   // the solver; the serial result must be what the solver holds).
-  auto options             = run.oned_start_options();
+  auto options             = run.oned_start_options(mesh);
   options.output_directory = "serial";
   std::ostringstream oned_log;
   const auto         start =

@@ -10,7 +10,8 @@
 // middle half tests the trend (a uniform E h of the middle would miss the
 // ends by 28 %); single nodes scatter by the irregular triangles (4 % with
 // nu = 0 against 2.6 % with nu = 0.3 in cmm_inflation). Per face, the
-// cylinder's wall face takes values other than the uniform ones. The
+// cylinder's wall face takes values other than the uniform ones, and a
+// prestress p0: the membrane then holds p - p0. The
 // reduced models of the run take E h at the wall nearest to the
 // centreline: on the axis that is E(z) h(z). Unknown faces, missing arrays
 // and bad entries are refused with clear messages. Run on 1 and 2 ranks
@@ -107,6 +108,7 @@ namespace
   // E h, after a step and the static charge.
   void
   check_law(const std::string                                      &what,
+            const double                                            prestress,
             const std::string                                      &properties,
             const std::function<std::pair<double, double>(double)> &Eh)
   {
@@ -135,8 +137,9 @@ namespace
       {
         dealii::Tensor<1, 3> radial({nodes[i][0], nodes[i][1], 0.});
         radial /= radial.norm();
-        const auto [E, h]  = Eh(nodes[i][2]);
-        const double law   = p[i][3] * R * R * std::cos(M_PI / 16.) / (E * h);
+        const auto [E, h] = Eh(nodes[i][2]);
+        const double law =
+          (p[i][3] - prestress) * R * R * std::cos(M_PI / 16.) / (E * h);
         const double error = (d[i] * radial - law) / law;
         const int    half  = nodes[i][2] < 0.5 * L ? 0 : 1;
         mean[half] += error;
@@ -148,7 +151,7 @@ namespace
     root_out()
       << std::fixed << std::setprecision(1) << what << ": " << nodes.size()
       << " wall nodes in the middle half, radial displacement "
-         "against p R^2 cos(pi/16) / (E h) of their own E h: mean "
+         "against (p - p0) R^2 cos(pi/16) / (E h) of their own E h: mean "
          "error in its lower and upper half "
       << 100. * mean[0] << " and " << 100. * mean[1] << " %, within 1 %: "
       << (std::abs(mean[0]) < 0.01 && std::abs(mean[1]) < 0.01 ? "yes" : "NO")
@@ -175,12 +178,14 @@ main(int argc, char **argv)
 
   const std::string file = "  set Wall properties = file\n"
                            "  set Properties file = wall.vtp\n";
-  check_law("file", file, [](const double z) {
+  check_law("file", 0., file, [](const double z) {
     return std::pair{modulus(z), thickness(z)};
   });
-  check_law("per face",
+  check_law("per face, prestressed to 100 dyn/cm^2",
+            100.,
             "  set Wall properties = per face\n"
-            "  set Face properties = wall: 2e6 0.04\n",
+            "  set Face properties = wall: 2e6 0.04\n"
+            "  set Prestress pressure = 100\n",
             [](double) {
               return std::pair{2e6, 0.04};
             });
@@ -191,8 +196,10 @@ main(int argc, char **argv)
     if (dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
       std::ofstream("inflow.flow") << "0 1\n1 1\n";
     MPI_Barrier(MPI_COMM_WORLD);
-    const auto    run = parse_run(parameters(file + " end\n subsection Inflow\n"
-                                                    "  set File = inflow.flow\n"));
+    const auto run =
+      parse_run(parameters(file + "  set Prestress pressure = 100\n"
+                                  " end\n subsection Inflow\n"
+                                  "  set File = inflow.flow\n"));
     std::ofstream sink;
     const auto mesh = kessel::threed::make_flow_mesh(run.mesh, MPI_COMM_SELF);
     const auto options = run.oned_start_options(mesh.serial);
@@ -204,7 +211,10 @@ main(int argc, char **argv)
                                   1.));
     root_out() << "1D model's E h on the axis against E(z) h(z), within "
                   "1e-6: "
-               << (largest < 1e-6 ? "yes" : "NO") << '\n';
+               << (largest < 1e-6 ? "yes" : "NO")
+               << "; its reference pressure the wall's prestress: "
+               << (options.network.reference_pressure == 100. ? "yes" : "NO")
+               << '\n';
   }
 
   expect_error(

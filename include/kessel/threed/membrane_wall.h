@@ -32,6 +32,9 @@ namespace kessel::threed
     double poisson_ratio  = 0.5; ///< nu (dimensionless)
     double density        = 1.0; ///< rho_s (g/cm^3)
     double tissue_support = 0.;  ///< k_s (dyn/cm^3): traction -k_s d
+    /// p0 (dyn/cm^2): the pressure at which the wall has its meshed shape
+    /// (an image-based vessel is loaded); the membrane holds p - p0.
+    double prestress = 0.;
     /// Where E and h vary (WallPropertyField): the uniform values above,
     /// per wall face, or a point field of a surface file.
     enum class Properties
@@ -62,7 +65,7 @@ namespace kessel::threed
   /**
    * The membrane's terms on one wall face of a cell: subtracts from
    * @p cell_rhs the residual
-   *   rho_s h (w, u_t) + h (eps(w), D eps(d)) + k_s (w, d)
+   *   rho_s h (w, u_t) + h (eps(w), D eps(d)) + k_s (w, d) + p0 (w, n)
    * (u_t at n+alpha_m in @p rate, the wall displacement d at n+alpha_f in
    * @p displacement, both at the cell's dofs) and, given @p cell_matrix,
    * adds its tangent with d(u_t)/du_{n+1} = @p cm and d(d)/du_{n+1} =
