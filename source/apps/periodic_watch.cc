@@ -158,13 +158,24 @@ namespace kessel::apps
                "applied\n";
         return;
       }
+    // A deformable wall: its pressure is the star's centre state.
     if (settings.wall_compliance > 0.)
-      log << "Note: the surrogate-Newton outlet step shoots the outlets' "
-             "states with the rigid star's Jacobian; the wall's stored volume "
-             "is not part of it\n";
-    shooting.emplace(networks, period);
+      log << "Outlet state acceleration: the wall's pressure V/C_w is shot "
+             "with the outlets' states (the star with the wall's compliance "
+             "at its centre)\n";
+    shooting.emplace(networks, period, settings.wall_compliance);
     for (const unsigned int k : watched)
       shot.push_back(models.at(caps[k]));
+  }
+
+
+
+  void
+  PeriodicWatch::couple_wall(std::function<double()>     volume,
+                             std::function<void(double)> shift)
+  {
+    wall_volume = std::move(volume);
+    shift_wall  = std::move(shift);
   }
 
 
@@ -179,6 +190,15 @@ namespace kessel::apps
       else if (const auto *network =
                  dynamic_cast<const coupling::LinearNetworkOutlet *>(o))
         x.insert(x.end(), network->state().begin(), network->state().end());
+    // The wall's pressure, the star's centre (with the surrogate-Newton
+    // step only: its shooting has the extra state).
+    if (!shot.empty() && settings.wall_compliance > 0.)
+      {
+        AssertThrow(wall_volume,
+                    dealii::ExcMessage("PeriodicWatch: a wall compliance "
+                                       "without couple_wall()."));
+        x.push_back(wall_volume() / settings.wall_compliance);
+      }
     return x;
   }
 
@@ -236,8 +256,9 @@ namespace kessel::apps
   {
     if (!shooting)
       return {};
-    const std::vector<double> end   = outlet_states();
-    bool                      whole = cycle.size() == steps + 1;
+    const std::vector<double> end = outlet_states();
+    // The fitted star has no wall: with one, the star of its compliance.
+    bool whole = cycle.size() == steps + 1 && settings.wall_compliance == 0.;
     for (std::size_t i = 1; whole && i < cycle.size(); ++i)
       whole = std::abs(cycle[i].first - cycle[i - 1].first -
                        settings.time_step) < 1e-6 * settings.time_step;
@@ -280,6 +301,13 @@ namespace kessel::apps
         jump[watched[k]]        = set_outlet_state(*shot[k], start, i);
         for (std::size_t j = first; j < i; ++j)
           log << ' ' << std::setprecision(6) << end[j] << " -> " << start[j];
+      }
+    if (i < start.size())
+      {
+        // The wall's pressure: its volume moves with it.
+        log << "; wall " << std::setprecision(6) << end[i] << " -> "
+            << start[i];
+        shift_wall(start[i] - end[i]);
       }
     log << " dyn/cm^2\n" << std::defaultfloat;
     return jump;

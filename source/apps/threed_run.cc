@@ -285,6 +285,11 @@ namespace kessel::apps
         settings.wall_compliance = solver.wall_compliance();
         watch.emplace(
           settings, solver.cap_names(), outlet_conditions, models, print);
+        if (flow.wall.cmm)
+          watch->couple_wall([&solver] { return solver.wall_volume_change(); },
+                             [&solver](const double dp) {
+                               solver.shift_wall(dp);
+                             });
         total_steps = maximum_cycles * watch->steps_per_cycle();
       }
     const unsigned int steps_per_cycle = watch ? watch->steps_per_cycle() :

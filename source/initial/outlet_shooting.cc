@@ -44,11 +44,12 @@ namespace kessel::initial
 
   OutletShooting::OutletShooting(
     const std::vector<lumped::LinearOutlet> &outlets,
-    const double                             period)
+    const double                             period,
+    const double                             centre)
   {
     AssertThrow(period > 0.,
                 dealii::ExcMessage("Outlet shooting needs a cardiac period."));
-    star = star_matrix(outlets, 0.);
+    star = star_matrix(outlets, centre);
     set_map(exponential_map(star, period));
   }
 

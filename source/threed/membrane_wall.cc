@@ -169,6 +169,14 @@ namespace kessel::threed
     const unsigned int nv = dof.size();
     AssertThrow(nv <= 8, dealii::ExcMessage("At most 8 nodes per cell."));
     AssertDimension(at_q.size(), face_values.n_quadrature_points);
+    // Only the face's own nodes: the others' shape functions vanish on it,
+    // but their gradients' in-plane parts are round-off, not zero (a
+    // static solve would see rows of 1e-32 off the wall).
+    std::array<bool, 8> on_face{};
+    for (unsigned int a = 0; a < nv; ++a)
+      on_face[a] =
+        face_values.get_fe().has_support_on_face(dof[a][0],
+                                                 face_values.get_face_number());
     const double nu = wall.poisson_ratio;
 
     // B[a][c]: the strains of a unit displacement of node a in direction c.
@@ -200,6 +208,10 @@ namespace kessel::threed
         dealii::Tensor<1, 3>       d, u_t;
         for (unsigned int a = 0; a < nv; ++a)
           {
+            phi[a] = 0.;
+            B[a]   = {};
+            if (!on_face[a])
+              continue;
             phi[a]          = face_values.shape_value(dof[a][0], q);
             const auto   g  = face_values.shape_grad(dof[a][0], q);
             const double g1 = e1 * g, g2 = e2 * g;
@@ -226,7 +238,7 @@ namespace kessel::threed
         const dealii::Tensor<1, 3> force =
           wall.density * h * u_t + wall.tissue_support * d + wall.prestress * n;
         for (unsigned int a = 0; a < nv; ++a)
-          for (unsigned int c = 0; c < 3; ++c)
+          for (unsigned int c = 0; c < 3 && on_face[a]; ++c)
             {
               double r = phi[a] * force[c];
               for (unsigned int s = 0; s < 5; ++s)
@@ -236,7 +248,7 @@ namespace kessel::threed
         if (matrix == nullptr)
           continue;
         for (unsigned int a = 0; a < nv; ++a)
-          for (unsigned int c = 0; c < 3; ++c)
+          for (unsigned int c = 0; c < 3 && on_face[a]; ++c)
             {
               std::array<double, 5> DB{};
               for (unsigned int s = 0; s < 5; ++s)
@@ -244,6 +256,8 @@ namespace kessel::threed
                   DB[s] += D[s][t] * B[a][c][t];
               for (unsigned int b = 0; b < nv; ++b)
                 {
+                  if (!on_face[b])
+                    continue;
                   for (unsigned int e = 0; e < 3; ++e)
                     {
                       double k = 0.;

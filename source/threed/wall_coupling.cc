@@ -72,6 +72,7 @@ namespace kessel::threed
     for (BlockVector *v : {&d->wall_mask, &d->wall_weights, &d->displacement})
       v->reinit(d->owned, d->comm);
     d->displacement_level.reinit(d->owned, d->relevant, d->comm);
+    d->wall_unit = BlockVector();
     if (!p.cmm)
       return;
     const std::set<dealii::types::boundary_id> walls(d->wall_ids.begin(),
@@ -85,6 +86,7 @@ namespace kessel::threed
     const WallPropertyField field(d->parameters.wall, d->mesh.serial);
     d->wall_properties.clear();
     double                  E[2] = {1e300, 0.}, h[2] = {1e300, 0.};
+    double                  area = 0., n_faces = 0., stiffest = 0.;
     dealii::FEFaceValues<3> face_values(*d->mapping,
                                         *d->fe,
                                         *d->face_quadrature,
@@ -103,9 +105,14 @@ namespace kessel::threed
             {
               face_values.reinit(cell, f);
               auto &at_q = d->wall_properties[{cell->active_cell_index(), f}];
+              for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
+                area += face_values.JxW(q);
+              ++n_faces;
               for (const auto &x : face_values.get_quadrature_points())
                 {
                   at_q.push_back(field.at(x, cell->face(f)->boundary_id()));
+                  stiffest =
+                    std::max(stiffest, at_q.back().first * at_q.back().second);
                   E[0] = std::min(E[0], at_q.back().first);
                   E[1] = std::max(E[1], at_q.back().first);
                   h[0] = std::min(h[0], at_q.back().second);
@@ -126,6 +133,13 @@ namespace kessel::threed
               d->wall_weights.add(dofs, local);
             }
     d->wall_weights.compress(dealii::VectorOperation::add);
+
+    // E h over a face's area: the scale of the membrane's stiffness per
+    // unit displacement and area (charge_wall's regularisation).
+    area                   = dealii::Utilities::MPI::sum(area, d->comm);
+    n_faces                = dealii::Utilities::MPI::sum(n_faces, d->comm);
+    stiffest               = dealii::Utilities::MPI::max(stiffest, d->comm);
+    d->wall_regularisation = area > 0. ? 1e-8 * stiffest * n_faces / area : 0.;
 
     // What the wall got, and how far its file's surface was.
     E[0] = dealii::Utilities::MPI::min(E[0], d->comm);
@@ -265,8 +279,21 @@ namespace kessel::threed
   {
     const BlockVector kept(d->displacement);
     const double      volume = solve_wall_charge(true);
+    d->wall_unit             = d->displacement;
     d->displacement          = kept;
     return volume;
+  }
+
+
+
+  void
+  NavierStokes::shift_wall(const double dp)
+  {
+    if (!d->parameters.wall.cmm)
+      return;
+    if (d->wall_unit.size() == 0)
+      wall_compliance();
+    d->displacement.add(dp, d->wall_unit);
   }
 
 
@@ -280,9 +307,14 @@ namespace kessel::threed
                                                      d->wall_ids.end());
     const unsigned int                         n   = d->fe->n_dofs_per_cell();
     const DofTable                             dof = dof_table(*d->fe);
-    // K alone: the prestress enters the load below.
+    // K alone: the prestress enters the load below. The membrane of flat
+    // facets has near-zero-energy modes (tangential node motions) that the
+    // time step's inertia holds; a static solve would let round-off in the
+    // load grow in them without bound (on a 40-element pipe to 1e15, its
+    // volume 50 % off). A support 1e-8 of the stiffness's scale holds them.
     WallParameters stiffness_only = d->parameters.wall;
     stiffness_only.prestress      = 0.;
+    stiffness_only.tissue_support += d->wall_regularisation;
     // The velocity block's pattern holds every wall coupling.
     dealii::TrilinosWrappers::SparseMatrix stiffness;
     stiffness.reinit(d->jacobian.block(0, 0));
@@ -334,13 +366,15 @@ namespace kessel::threed
                         p * face_values.shape_value(node[c], q) *
                         face_values.normal_vector(q)[c] * face_values.JxW(q);
                 }
-              // The velocity rows and columns (global velocity indices are
-              // the block's).
+              // The wall's velocity rows and columns (global velocity
+              // indices are the block's); the cell's others stay empty
+              // (identity below).
               cell->get_dof_indices(dofs);
               velocity_dofs.clear();
               std::vector<unsigned int> local;
               for (unsigned int i = 0; i < n; ++i)
-                if (d->fe->system_to_component_index(i).first < 3)
+                if (d->fe->system_to_component_index(i).first < 3 &&
+                    d->wall_dofs.is_element(dofs[i]))
                   {
                     velocity_dofs.push_back(dofs[i]);
                     local.push_back(i);

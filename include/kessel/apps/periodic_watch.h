@@ -7,6 +7,7 @@
 #include <kessel/network/vessel_network.h>
 #include <kessel/periodicity/monitor.h>
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <ostream>
@@ -58,6 +59,17 @@ namespace kessel::apps
     {
       return steps;
     }
+
+    /**
+     * A deformable wall (Settings::wall_compliance > 0) as a state of the
+     * surrogate-Newton step: its pressure P_0 = @p volume() / C_w (the
+     * volume it holds, cm^3; collective) is the centre of the outlets'
+     * star, and the step moves it by @p shift(dP_0) (dyn/cm^2). Call
+     * before start_cycle().
+     */
+    void
+    couple_wall(std::function<double()>     volume,
+                std::function<void(double)> shift);
 
     /// Takes the watched outlets' states as the start of the current
     /// cycle (after the initial condition), or @p saved (a checkpoint's)
@@ -128,6 +140,9 @@ namespace kessel::apps
     std::vector<double>                    start;
     /// The watched outlets' linear systems, for the fitted star network.
     std::vector<lumped::LinearOutlet> networks;
+    /// The wall's volume and its shift (couple_wall()).
+    std::function<double()>     wall_volume;
+    std::function<void(double)> shift_wall;
     /// The current cycle's samples (time, watched cap flows), one per
     /// time, at most a cycle's.
     std::vector<std::pair<double, std::vector<double>>> cycle;

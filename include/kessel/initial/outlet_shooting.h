@@ -56,9 +56,11 @@ namespace kessel::initial
     OutletShooting(const std::vector<lumped::RCRParameters> &outlets,
                    double                                    period);
     /// The star of linear outlet networks; the states of all outlets
-    /// stacked in their order.
+    /// stacked in their order. With a @p centre compliance (a deformable
+    /// wall's, star_matrix()) its pressure P_0 is the last state.
     OutletShooting(const std::vector<lumped::LinearOutlet> &outlets,
-                   double                                   period);
+                   double                                   period,
+                   double                                   centre = 0.);
 
     /// The Newton step of any surrogate's cycle map @p cycle_map (e.g.
     /// StarNetwork's, fitted to a cycle of the run); time_constants() is

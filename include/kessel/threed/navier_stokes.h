@@ -274,6 +274,12 @@ namespace kessel::threed
     double
     wall_compliance();
 
+    /// Adds to the wall's displacement its response to a uniform pressure
+    /// @p dp (dyn/cm^2): the surrogate-Newton step moves the wall's
+    /// pressure as one of the outlet system's states. Collective.
+    void
+    shift_wall(double dp);
+
     /// The wall displacement (cm) at @p points on the wall (collective, as
     /// evaluate(); 0 with rigid walls and off the wall).
     std::vector<dealii::Tensor<1, 3>>
