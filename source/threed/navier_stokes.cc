@@ -371,12 +371,10 @@ namespace kessel::threed
     dealii::TimerOutput::Scope scope(d->timer, "assemble");
     const auto                &p = d->parameters;
     const double rho = p.density, mu = p.viscosity, dt = p.time_step;
-    const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
-    const double alpha_f = 1. / (1. + p.rho_infinity);
-    const double gamma   = 0.5 + alpha_m - alpha_f;
-    const double cm      = alpha_m / (gamma * dt); // d(u_t,n+am)/du_{n+1}
-    const double cf      = alpha_f;                // d(u_n+af)/du_{n+1}
-    const unsigned int n = d->fe->n_dofs_per_cell();
+    const auto [alpha_m, alpha_f, gamma] = p.levels();
+    const double       cm = alpha_m / (gamma * dt); // d(u_t,n+am)/du_{n+1}
+    const double       cf = alpha_f;                // d(u_n+af)/du_{n+1}
+    const unsigned int n  = d->fe->n_dofs_per_cell();
     KernelCoefficients coefficients;
     coefficients.rho               = rho;
     coefficients.mu                = mu;

@@ -29,10 +29,8 @@ namespace kessel::threed
   void
   NavierStokes::compute_levels(BlockVector &rate_new, const double dt)
   {
-    const auto  &p       = d->parameters;
-    const double alpha_m = (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
-    const double alpha_f = 1. / (1. + p.rho_infinity);
-    const double gamma   = 0.5 + alpha_m - alpha_f;
+    const auto &p                        = d->parameters;
+    const auto [alpha_m, alpha_f, gamma] = p.levels();
     // u_t at n+1 from the generalised-alpha update, then the intermediate
     // levels the residual is evaluated at.
     rate_new = d->solution;

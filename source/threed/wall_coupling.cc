@@ -18,22 +18,6 @@
 
 namespace kessel::threed
 {
-  namespace
-  {
-    struct Levels
-    {
-      double alpha_m, alpha_f, gamma;
-    };
-
-    Levels
-    levels(const FlowParameters &p)
-    {
-      const double alpha_m =
-        (3. - p.rho_infinity) / (2. * (1. + p.rho_infinity));
-      const double alpha_f = 1. / (1. + p.rho_infinity);
-      return {alpha_m, alpha_f, 0.5 + alpha_m - alpha_f};
-    }
-  } // namespace
 
 
 
@@ -175,7 +159,7 @@ namespace kessel::threed
   {
     if (!d->parameters.wall.cmm)
       return;
-    const auto  l = levels(d->parameters);
+    const auto  l = d->parameters.levels();
     BlockVector level(d->old_solution);
     level.sadd(1. - l.gamma, l.gamma, d->solution);
     level.sadd(l.alpha_f * dt, 1., d->displacement);
@@ -189,7 +173,7 @@ namespace kessel::threed
   {
     if (!d->parameters.wall.cmm)
       return 0.;
-    const auto  l = levels(d->parameters);
+    const auto  l = d->parameters.levels();
     BlockVector level(d->old_solution);
     level.sadd(1. - l.gamma, l.gamma, d->solution);
     level.sadd(dt, 1., d->displacement);
@@ -204,7 +188,7 @@ namespace kessel::threed
   NavierStokes::assemble_wall(const bool with_matrix)
   {
     const auto  &p  = d->parameters;
-    const auto   l  = levels(p);
+    const auto   l  = p.levels();
     const double dt = p.time_step;
     const double cm = l.alpha_m / (l.gamma * dt);
     const double cd = l.alpha_f * l.gamma * dt; // d(d_{n+af})/du_{n+1}

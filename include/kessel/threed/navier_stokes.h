@@ -34,6 +34,19 @@ namespace kessel::threed
     double density = 1.06, viscosity = 0.04;
     double time_step    = 1e-3;
     double rho_infinity = 0.5;
+    /// The generalised-alpha levels of rho_infinity (Jansen, Whiting and
+    /// Hulbert 2000): alpha_m, alpha_f and gamma = 1/2 + alpha_m - alpha_f.
+    struct Levels
+    {
+      double alpha_m, alpha_f, gamma;
+    };
+    Levels
+    levels() const
+    {
+      const double alpha_m = (3. - rho_infinity) / (2. * (1. + rho_infinity));
+      const double alpha_f = 1. / (1. + rho_infinity);
+      return {alpha_m, alpha_f, 0.5 + alpha_m - alpha_f};
+    }
     /// Stabilisation constants of tau_M (C_I for linear elements, C_t).
     double c_inverse = 36., c_time = 4.;
     /// Viscous term with grad u + grad u^T (traction outlets) or grad u.
