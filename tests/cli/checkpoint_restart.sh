@@ -19,7 +19,8 @@
 #   before, exactly again;
 # - a run until periodic with the surrogate-Newton step (checkpoints at
 #   the cycle ends), killed after cycle 1: outlets.csv and periodicity.csv
-#   as without the interruption.
+#   as without the interruption; the same with a deformable wall (cmm) on
+#   2 ranks.
 # usage: checkpoint_restart.sh KESSEL
 set -u
 kessel=$1
@@ -132,6 +133,32 @@ if cmp -s reference-periodicity.csv "$results/periodicity.csv"; then
   echo "ok: periodicity.csv identical ($(grep -o 'Periodic after [0-9]* cardiac cycles' resume.log))"
 else
   echo "FAIL: periodicity.csv differs"; diff reference-periodicity.csv "$results/periodicity.csv" | head
+  failures=$((failures + 1))
+fi
+# The same with a deformable wall (Wall model = cmm, a soft membrane, an
+# RCR of Rd C = 2 T): the checkpoint holds the wall's displacement and the
+# cycle start holds the wall's pressure, which the surrogate-Newton step
+# shoots; killed after cycle 1 on 2 ranks and resumed on 2.
+sed -e 's|outlet: RCR 121 1.5e-4 1212 0|outlet: RCR 121 1.65e-3 1212 0|' \
+    -e 's/^  subsection Mesh$/  subsection Wall\n    set Wall model = cmm\n    set Young'"'"'s modulus = 1e6\n    set Thickness = 0.05\n  end\n\n  subsection Mesh/' \
+    periodic.prm > run.prm
+grep -q "Wall model = cmm" run.prm && grep -q "RCR 121 1.65e-3" run.prm ||
+  { echo "could not edit the prm for cmm"; exit 1; }
+mpirun -np 2 "$kessel" run run.prm > ref.log 2>&1 || { tail ref.log; exit 1; }
+grep -q "Periodic after" ref.log || { echo "the cmm run did not end periodic"; tail ref.log; exit 1; }
+cp "$results/outlets.csv" reference-cmm.csv
+cp "$results/periodicity.csv" reference-cmm-periodicity.csv
+launch 2
+wait_for "$results/checkpoint-50.bin" 120 run.log
+pkill -KILL -s "$pid"
+wait "$pid" 2> /dev/null
+resume 2
+compare "cmm run until periodic, killed after cycle 1" reference-cmm.csv 1e-10
+if cmp -s reference-cmm-periodicity.csv "$results/periodicity.csv" &&
+   grep -q "wall_volume" "$results/steps.csv"; then
+  echo "ok: cmm periodicity.csv identical ($(grep -o 'Periodic after [0-9]* cardiac cycles' resume.log))"
+else
+  echo "FAIL: cmm periodicity.csv differs"; diff reference-cmm-periodicity.csv "$results/periodicity.csv" | head
   failures=$((failures + 1))
 fi
 exit $failures
