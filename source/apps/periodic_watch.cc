@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace kessel::apps
 {
@@ -114,33 +115,29 @@ namespace kessel::apps
     if (star)
       {
         // The whole outlet system's slowest mode: the star network of the
-        // watched outlets (doc/initial.md).
-        const auto taus =
-          initial::OutletShooting(networks, period).time_constants();
-        const double tau = taus.empty() ? 0. : taus.front();
-        if (tau > 0.)
-          log << "Outlet system (star network of the watched outlets): "
-                 "slowest time constant "
-              << std::setprecision(4) << tau << " s (tau/T "
-              << std::setprecision(3) << tau / period << "); from rest about "
+        // watched outlets (doc/initial.md); a deformable wall stores volume
+        // at its centre (doc/threed.md, Deformable walls).
+        const auto predict = [&](const std::string &what, const double tau) {
+          log << what << ": slowest time constant " << std::setprecision(4)
+              << tau << " s (tau/T " << std::setprecision(3) << tau / period
+              << "); from rest about "
               << std::ceil(-tau / period * std::log(settings.tolerance))
               << " cycles to the tolerance\n"
               << std::defaultfloat;
-        // A deformable wall stores volume at the star's centre: the whole
-        // model's slowest mode (doc/threed.md, Deformable walls).
-        const double wall      = settings.wall_compliance;
-        const auto   with_wall = wall > 0. ?
-                                   initial::star_time_constants(networks, wall) :
-                                   std::vector<double>();
-        if (tau > 0. && !with_wall.empty())
-          log << "With the wall's compliance " << std::setprecision(4) << wall
-              << " cm^5/dyn at its centre: slowest time constant "
-              << with_wall.front() << " s (tau/T " << std::setprecision(3)
-              << with_wall.front() / period << "); from rest about "
-              << std::ceil(-with_wall.front() / period *
-                           std::log(settings.tolerance))
-              << " cycles to the tolerance\n"
-              << std::defaultfloat;
+        };
+        const auto   taus = initial::star_time_constants(networks, 0.);
+        const double tau  = taus.empty() ? 0. : taus.front();
+        const double wall = settings.wall_compliance;
+        if (tau > 0.)
+          predict("Outlet system (star network of the watched outlets)", tau);
+        if (tau > 0. && wall > 0.)
+          {
+            std::ostringstream title;
+            title << "With the wall's compliance " << std::setprecision(4)
+                  << wall << " cm^5/dyn at its centre";
+            predict(title.str(),
+                    initial::star_time_constants(networks, wall).front());
+          }
       }
     if (settings.acceleration == "surrogate-newton" && !linear)
       {

@@ -30,6 +30,16 @@ namespace kessel::initial
         }
       return linear;
     }
+
+    /// The time constants (s, slowest first) of dx/dt = M x.
+    std::vector<double>
+    modes(const dealii::FullMatrix<double> &M)
+    {
+      lumped::LinearOutlet l;
+      l.M = M;
+      l.b.reinit(M.m());
+      return l.time_constants();
+    }
   } // namespace
 
 
@@ -112,10 +122,7 @@ namespace kessel::initial
   star_time_constants(const std::vector<lumped::LinearOutlet> &outlets,
                       const double                             centre)
   {
-    lumped::LinearOutlet l;
-    l.M = star_matrix(outlets, centre);
-    l.b.reinit(l.M.m());
-    return l.time_constants();
+    return modes(star_matrix(outlets, centre));
   }
 
 
@@ -218,9 +225,6 @@ namespace kessel::initial
   {
     if (star.m() == 0)
       return {};
-    lumped::LinearOutlet l;
-    l.M = star;
-    l.b.reinit(star.m());
-    return l.time_constants();
+    return modes(star);
   }
 } // namespace kessel::initial

@@ -169,9 +169,9 @@ namespace kessel::threed
     const unsigned int nv = dof.size();
     AssertThrow(nv <= 8, dealii::ExcMessage("At most 8 nodes per cell."));
     AssertDimension(at_q.size(), face_values.n_quadrature_points);
-    // Only the face's own nodes: the others' shape functions vanish on it,
-    // but their gradients' in-plane parts are round-off, not zero (a
-    // static solve would see rows of 1e-32 off the wall).
+    // Only the face's own nodes: the others' shape functions vanish on it
+    // and their gradients' in-plane parts are round-off, so they add only
+    // round-off entries (and a quarter of a tetrahedron's work).
     std::array<bool, 8> on_face{};
     for (unsigned int a = 0; a < nv; ++a)
       on_face[a] =

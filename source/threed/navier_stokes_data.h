@@ -166,9 +166,6 @@ namespace kessel::threed
     BlockVector      displacement_level;
     /// The wall's displacement under a unit pressure (wall_compliance()).
     BlockVector wall_unit;
-    /// The support (dyn/cm^3) that holds the membrane's zero-energy modes
-    /// in a static solve: 1e-8 of its largest E h over the mean face area.
-    double wall_regularisation = 0.;
     /// (E, h) at the quadrature points of each owned wall face, by
     /// (active cell index, face): WallPropertyField asked once.
     std::map<std::pair<unsigned int, unsigned int>,

@@ -70,7 +70,6 @@ namespace kessel::threed
     const WallPropertyField field(d->parameters.wall, d->mesh.serial);
     d->wall_properties.clear();
     double                  E[2] = {1e300, 0.}, h[2] = {1e300, 0.};
-    double                  area = 0., n_faces = 0., stiffest = 0.;
     dealii::FEFaceValues<3> face_values(*d->mapping,
                                         *d->fe,
                                         *d->face_quadrature,
@@ -89,14 +88,9 @@ namespace kessel::threed
             {
               face_values.reinit(cell, f);
               auto &at_q = d->wall_properties[{cell->active_cell_index(), f}];
-              for (unsigned int q = 0; q < face_values.n_quadrature_points; ++q)
-                area += face_values.JxW(q);
-              ++n_faces;
               for (const auto &x : face_values.get_quadrature_points())
                 {
                   at_q.push_back(field.at(x, cell->face(f)->boundary_id()));
-                  stiffest =
-                    std::max(stiffest, at_q.back().first * at_q.back().second);
                   E[0] = std::min(E[0], at_q.back().first);
                   E[1] = std::max(E[1], at_q.back().first);
                   h[0] = std::min(h[0], at_q.back().second);
@@ -117,13 +111,6 @@ namespace kessel::threed
               d->wall_weights.add(dofs, local);
             }
     d->wall_weights.compress(dealii::VectorOperation::add);
-
-    // E h over a face's area: the scale of the membrane's stiffness per
-    // unit displacement and area (charge_wall's regularisation).
-    area                   = dealii::Utilities::MPI::sum(area, d->comm);
-    n_faces                = dealii::Utilities::MPI::sum(n_faces, d->comm);
-    stiffest               = dealii::Utilities::MPI::max(stiffest, d->comm);
-    d->wall_regularisation = area > 0. ? 1e-8 * stiffest * n_faces / area : 0.;
 
     // What the wall got, and how far its file's surface was.
     E[0] = dealii::Utilities::MPI::min(E[0], d->comm);
@@ -291,14 +278,9 @@ namespace kessel::threed
                                                      d->wall_ids.end());
     const unsigned int                         n   = d->fe->n_dofs_per_cell();
     const DofTable                             dof = dof_table(*d->fe);
-    // K alone: the prestress enters the load below. The membrane of flat
-    // facets has near-zero-energy modes (tangential node motions) that the
-    // time step's inertia holds; a static solve would let round-off in the
-    // load grow in them without bound (on a 40-element pipe to 1e15, its
-    // volume 50 % off). A support 1e-8 of the stiffness's scale holds them.
+    // K alone: the prestress enters the load below.
     WallParameters stiffness_only = d->parameters.wall;
     stiffness_only.prestress      = 0.;
-    stiffness_only.tissue_support += d->wall_regularisation;
     // The velocity block's pattern holds every wall coupling.
     dealii::TrilinosWrappers::SparseMatrix stiffness;
     stiffness.reinit(d->jacobian.block(0, 0));
